@@ -27,6 +27,8 @@
  * Frequencies that admit no such period: the signal is synthesised over the
  * exposure (at most 2^24 samples at 16 per period of the highest frequency,
  * after a 10 tau warm-up) and the sums are taken there; commensurate = 0.
+ * RQ_ERR_INPUT when the warm-up alone exceeds the budget of 2^27 phasor
+ * updates (incommensurate harmonics above about 100 kHz).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -392,7 +394,13 @@ static rq_status windowed(hwork *w, double T, rq_iso_harmonic_result *out)
     double cap = (double)(1ul << 27) / (double)(nf * na);
     if (K > cap) K = floor(cap) > 1 ? floor(cap) : 1;
     size_t nk = (size_t)K;
-    size_t warm = (size_t)ceil(10.0 * w->tau / h);
+    /* the warm-up of the running r.m.s. (10 tau) is sampled at the same
+     * step: within the same budget, or harmonics in the megahertz (a typo
+     * in a loads file) would run for hours and need a tau fs ring buffer
+     * of gigabytes */
+    double warm_d = ceil(10.0 * w->tau / h);
+    if (!(warm_d <= cap)) return RQ_ERR_INPUT;
+    size_t warm = (size_t)warm_d;
     double fs = 1.0 / h;
     rq_iso_runrms rr[RQ_ISO_MAX_AXES];
     int ok = 1;

@@ -22,6 +22,7 @@
  * drift.  Sums are accumulated per block of samples before being added to
  * the totals, which keeps their rounding error near sqrt(N) eps.
  */
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -68,7 +69,9 @@ double rq_iso_runrms_push(rq_iso_runrms *r, double x2, double *exp_ms) { return 
 rq_status rq_iso_running_rms(const double *x, size_t n, double fs_hz, double tau_s, int exponential,
                              double *out)
 {
-    if (!isfinite(fs_hz) || !(fs_hz > 0) || !isfinite(tau_s) || !(tau_s > 0)) return RQ_ERR_INPUT;
+    /* the window is a ring of tau fs samples: bounded as in the rater */
+    if (!isfinite(fs_hz) || !(fs_hz > 0) || !isfinite(tau_s) || !(tau_s > 0) || tau_s * fs_hz > 1e8)
+        return RQ_ERR_INPUT;
     rq_iso_runrms r;
     if (rq_iso_runrms_init(&r, fs_hz, tau_s)) return RQ_ERR_NOMEM;
     for (size_t i = 0; i < n; i++) {
@@ -140,7 +143,8 @@ rq_status rq_iso_rater_new(size_t nch, const rq_weighting *w, double fs_hz,
     r->nch = nch;
     r->fs = fs_hz;
     r->o = o;
-    r->settle = (unsigned long long)floor(o.settle_s * fs_hz + 0.5);
+    double settle = floor(o.settle_s * fs_hz + 0.5); /* samples; any number is allowed */
+    r->settle = settle < 1.8e19 ? (unsigned long long)settle : ULLONG_MAX;
     r->ch = rq_calloc(nch, sizeof *r->ch);
     r->buf = rq_malloc(BLOCK * sizeof *r->buf);
     if (!r->ch || !r->buf) goto fail;

@@ -4,9 +4,13 @@
 # tests/run.sh runs the CLI and diagnostic tests through
 # BUILD/leakcheck/rideq, a wrapper that runs rideq under valgrind.  A
 # definite or indirect leak, or any memory error, makes valgrind exit 99 and
-# the check fail.  LEAKCHECK_SKIP="test_a test_b" leaves unit tests out
-# (the overall-rating and SVG tests take tens of minutes under valgrind;
-# CI checks them for leaks under AddressSanitizer).
+# the check fail.  LEAKCHECK_SKIP lists unit tests left out; by default
+#   test_enumerate test_svg  take tens of minutes each under valgrind
+#   test_iso_filter          compares against long double, which valgrind
+#                            computes in double precision: an assertion fails
+#                            (and cmocka's early exit then leaks its filter)
+# CI checks all three for leaks under AddressSanitizer; LEAKCHECK_SKIP=
+# (empty) runs them here too.
 set -u
 PATH=/usr/bin:$PATH
 B=${BUILD:-build}
@@ -22,7 +26,7 @@ start=$(date +%s)
 set --
 for t in "$B"/tests/test_*; do
   [ -x "$t" ] && [ -f "$t" ] || continue
-  case " ${LEAKCHECK_SKIP:-} " in
+  case " ${LEAKCHECK_SKIP-test_enumerate test_svg test_iso_filter} " in
     *" $(basename "$t") "*) echo "skip valgrind unit/$(basename "$t")"; continue ;;
   esac
   set -- "$@" "$t"

@@ -39,6 +39,11 @@ import time
 NONFINITE = re.compile(rb"(?i)(?<![A-Za-z0-9_.\"'])-?(nan|inf|infinity)(?![A-Za-z0-9_])")
 SANITIZER = re.compile(rb"AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|runtime error:")
 PREVIOUS = b'{"previous": "a good result that a failed run must not touch"}\n'
+# OpenBLAS reserves a buffer per thread at start-up: on a many-core machine
+# that alone can exceed the 1 GiB address-space limit, which is meant for
+# what rideq itself allocates
+ENV = dict(os.environ)
+ENV.setdefault("OPENBLAS_NUM_THREADS", "2")
 
 
 def parse_args(argv):
@@ -121,7 +126,8 @@ def run_case(rideq, out, case, opts):
     so = open(os.path.join(work, "stdout"), "wb")
     se = open(os.path.join(work, "stderr"), "wb")
     t0 = time.monotonic()
-    p = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=so, stderr=se, cwd=out, preexec_fn=limits)
+    p = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=so, stderr=se, cwd=out, preexec_fn=limits,
+                         env=ENV)
     killed = []
 
     def kill():
