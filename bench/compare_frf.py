@@ -18,14 +18,16 @@ OPENBLAS_NUM_THREADS = the number of cores, which is also what rideq uses):
 
 Times are medians of --runs runs (rideq: separate processes; the others:
 repeats inside one process, so their start-up and file reading are not
-counted - which favours them).  The dense per-frequency methods (octave,
-numpy) are timed on an evenly spread sample of the frequencies above
---direct-max states and scaled to all of them (Octave: prescale once plus
-the sampled solves).  Peak memory is each process's peak resident set
+counted - which favours them).  Above --direct-max states the other three
+(octave, numpy, scipy-hess) are timed on an evenly spread sample of the
+frequencies and scaled to all of them: their one-time work (Octave's
+prescale, SciPy's Hessenberg reduction and band set-up) once, plus the
+sampled solves times (frequencies / sample); each frequency costs the same
+in these methods, so the scaling is exact up to timing noise.  Peak memory is each process's peak resident set
 (wait4).  Errors: per frequency max|G - G_ref| / max|G_ref| over the 40x12
 matrix, G_ref the NumPy direct solve, the largest over the frequencies it
 was computed at (relerr_vs_scipy_hess: the same against the SciPy
-Hessenberg variant, which covers every frequency).  The floor (bench_frf.c's definition): LAPACK dgehrd on A
+Hessenberg variant).  The floor (bench_frf.c's definition): LAPACK dgehrd on A
 plus nw n^2 m complex multiply-adds at the zgemm rate of an in-cache
 400x400 product, both measured here with the same threads (the best of
 --runs reductions, the best of three zgemm timings); the bandwidth bound
@@ -201,8 +203,11 @@ def worker_floor(mat, w, idx, runs):
     th = []
     for _ in range(max(runs, 1)):
         a = np.asfortranarray(A.copy())
+        # the optimal workspace: with the wrapper's default (n) LAPACK falls
+        # back to the unblocked dgehd2, 2-3x slower at n = 2000
+        lwork = int(lp.dgehrd_lwork(n)[0])
         t0 = time.perf_counter()
-        h, tau, info = lp.dgehrd(a, overwrite_a=1)
+        h, tau, info = lp.dgehrd(a, lwork=lwork, overwrite_a=1)
         th.append(time.perf_counter() - t0)
         if info != 0:
             raise SystemExit("dgehrd info %d" % info)
@@ -283,7 +288,7 @@ def main():
     ap.add_argument("--sample", default="2000=20,4000=8",
                     help="frequencies in that sample: N=K pairs, the pair of the largest N <= n applies")
     ap.add_argument("--smoke", action="store_true", help="n=50, 5 frequencies, 1 run")
-    ap.add_argument("--rideq", default=os.path.join(ROOT, os.environ.get("BUILD", "build"), "rideq"))
+    ap.add_argument("--rideq", default=os.environ.get("RIDEQ") or os.path.join(ROOT, os.environ.get("BUILD", "build"), "rideq"))
     ap.add_argument("--work", default=os.path.join(ROOT, os.environ.get("BUILD", "build"), "bench"))
     ap.add_argument("--csv", default=os.path.join(HERE, "results", "compare_frf.csv"))
     o = ap.parse_args()
@@ -317,6 +322,7 @@ def main():
         idx_all = list(range(nw))
         idx_d = sorted(set(round(i * (nw - 1) / (k - 1)) for i in range(k))) if sampled else idx_all
         res = {}
+        load = os.getloadavg()[0]
         # rideq: the whole process, runs times
         jout = os.path.join(work, "rideq-n%d.json" % n)
         walls, rss, cpu = [], 0.0, 0.0
@@ -333,7 +339,7 @@ def main():
             res["rideq"] = dict(G=read_rideq_json(jout, inputs, outputs, nw), idx=idx_all, times=walls,
                                 process=sum(walls), rss=rss, freqs=nw, cpu=cpu)
         # python workers
-        for kind, idx in (("numpy", idx_d), ("scipy-hess", idx_all), ("floor", idx_all)):
+        for kind, idx in (("numpy", idx_d), ("scipy-hess", idx_d), ("floor", idx_all)):
             out = os.path.join(work, "%s-n%d" % (kind, n))
             wt, r, rc, c = run_measured([PY, os.path.abspath(__file__), "--worker", kind, mat, freq_file, out,
                                       str(o.runs), ",".join(map(str, idx))])
@@ -360,10 +366,10 @@ def main():
                                      times=list(np.ravel(d["times"])), process=wt, rss=r, freqs=len(idx_d), cpu=c,
                                      prescale=list(np.ravel(d["prescale"])))
         # scale sampled times to all frequencies
-        for kind in ("numpy", "octave"):
+        for kind in ("numpy", "octave", "scipy-hess"):
             if kind in res and res[kind]["freqs"] < nw:
                 e = res[kind]
-                pre = e.get("prescale", [0.0] * len(e["times"]))
+                pre = e.get("prescale") or e["info"].get("hess") or [0.0] * len(e["times"])
                 e["times"] = [p + (t - p) * nw / e["freqs"] for t, p in zip(e["times"], pre)]
         ref = res.get("numpy")
         t_rq = median(res["rideq"]["times"]) if "rideq" in res else float("nan")
@@ -389,13 +395,13 @@ def main():
                        median_s=tm, min_s=min(e["times"]), max_s=max(e["times"]), process_s=e["process"],
                        peak_rss_mib=e["rss"], cpu_per_wall=e["cpu"] / e["process"], max_relerr=err,
                        relerr_vs_scipy_hess=err_h,
-                       ratio_to_rideq=tm / t_rq)
+                       ratio_to_rideq=tm / t_rq, loadavg_1min=load)
             rows.append(row)
             print("%6d %-11s %6d %10.4g %10.4g %10.4g %9.1f %10.2e %9.1f" % (
                 n, kind, e["freqs"], tm, row["min_s"], e["process"], e["rss"], err, row["ratio_to_rideq"]))
         if "floor" in res:
             fi = res["floor"]["info"]
-            rows.append(dict(n=n, tool="floor", threads=T, freqs=nw, freqs_timed=nw, runs=len(fi["hess"]),
+            rows.append(dict(n=n, tool="floor", threads=T, freqs=nw, freqs_timed=nw, runs=len(fi["hess"]), loadavg_1min=load,
                              median_s=fi["floor_s"], min_s=fi["floor_s"], max_s=fi["floor_s"], process_s=0,
                              peak_rss_mib=0, max_relerr=float("nan"), ratio_to_rideq=fi["floor_s"] / t_rq))
             print("%6d %-11s dgehrd %.3g s + %d n^2 m cMAC at zgemm %.3g G/s = %.4g s (rideq %.2fx); "
@@ -404,9 +410,12 @@ def main():
                       t_rq / fi["floor_s"], fi["bandwidth_s"], fi["copy_bytes_per_s"] * 1e-9))
             rows[-1]["hess_s"] = min(fi["hess"])
             rows[-1]["zgemm_gcmac_s"] = fi["zgemm_cmac_per_s"] * 1e-9
+            rows[-1]["bandwidth_s"] = fi["bandwidth_s"]
+            rows[-1]["copy_gb_s"] = fi["copy_bytes_per_s"] * 1e-9
+            rows[-1]["rideq_over_floor"] = t_rq / fi["floor_s"]
         sys.stdout.flush()
     cols = ["n", "tool", "threads", "freqs", "freqs_timed", "runs", "median_s", "min_s", "max_s", "process_s",
-            "peak_rss_mib", "cpu_per_wall", "max_relerr", "relerr_vs_scipy_hess", "ratio_to_rideq", "hess_s", "zgemm_gcmac_s"]
+            "peak_rss_mib", "cpu_per_wall", "max_relerr", "relerr_vs_scipy_hess", "ratio_to_rideq", "hess_s", "zgemm_gcmac_s", "bandwidth_s", "copy_gb_s", "rideq_over_floor", "loadavg_1min"]
     os.makedirs(os.path.dirname(o.csv), exist_ok=True)
     with open(o.csv + ".tmp", "w") as fh:
         fh.write(",".join(cols) + "\n")

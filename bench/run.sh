@@ -4,7 +4,10 @@
 # fast run (for CI) and keeps its output in $BUILD/bench/smoke/<name>.csv
 # instead; BENCH_ONLY=NAME[,NAME...] runs only build/bench/bench_NAME (or
 # bench/NAME.py, below);
-# BUILD names the build directory (default build).  Then the comparison
+# BUILD names the build directory (default build); RIDEQ, the rideq binary
+# the comparisons time (default $BUILD/rideq; RIDEQ_COMMIT names its commit
+# in machine.csv).  BENCH_THREADS: the one thread count of every tool
+# (default: all online cores).  Then the comparison
 # scripts bench/compare_frf.py, workflow.py, scale_overall.py (below).
 # Exit 1 if one failed.
 set -u
@@ -13,6 +16,34 @@ export BENCH=${BENCH:-full}
 # smoke runs must not replace the committed full results
 if [ "$BENCH" = smoke ]; then results=$BUILD/bench/smoke; else results=bench/results; fi
 mkdir -p "$results"
+# One thread count for every tool (rideq, OpenBLAS under NumPy/SciPy and
+# Octave): BENCH_THREADS, default every online core.
+BENCH_THREADS=${BENCH_THREADS:-$(nproc)}
+export BENCH_THREADS OMP_NUM_THREADS=$BENCH_THREADS OPENBLAS_NUM_THREADS=$BENCH_THREADS
+# The machine and its load, before and after (key,value lines), kept with
+# the results: a shared machine's other jobs move every timing.
+machine() {
+  {
+    echo "key,value"
+    echo "date_utc,$(date -u +%Y-%m-%dT%H:%M:%SZ)"
+    echo "nproc,$(nproc)"
+    lscpu | sed -n 's/^\(Model name\|Thread(s) per core\|Core(s) per socket\|Socket(s)\|CPU(s)\|L2 cache\|L3 cache\|BogoMIPS\|Hypervisor vendor\):[[:space:]]*/\1,/p' |
+      sed 's/^\([^,]*\),\(.*\)$/\1,"\2"/'
+    echo "mem_total_kib,$(awk '/MemTotal/ {print $2}' /proc/meminfo)"
+    echo "threads,$BENCH_THREADS"
+    echo "rideq,${RIDEQ:-$BUILD/rideq}"
+    echo "rideq_commit,${RIDEQ_COMMIT:-$(git rev-parse --short HEAD 2>/dev/null)}"
+    echo "openblas,$(dpkg-query -W -f='${Version}' libopenblas0-pthread 2>/dev/null)"
+    echo "blas_alternative,$(readlink -f /etc/alternatives/libblas.so.3-x86_64-linux-gnu 2>/dev/null)"
+    echo "octave,$(dpkg-query -W -f='${Version}' octave 2>/dev/null)"
+    echo "octave_control,$(dpkg-query -W -f='${Version}' octave-control 2>/dev/null)"
+    echo "numpy,$(dpkg-query -W -f='${Version}' python3-numpy 2>/dev/null)"
+    echo "scipy,$(dpkg-query -W -f='${Version}' python3-scipy 2>/dev/null)"
+    echo "cc,\"$(${CC:-cc} --version | head -1)\""
+    echo "loadavg_start,\"$(cut -d' ' -f1-3 /proc/loadavg)\""
+  } > "$results/machine.csv.tmp"
+}
+machine
 status=0
 found=0
 # BENCH_ONLY: a comma-separated list of names (iso, frf, compare_frf, ...)
@@ -54,4 +85,12 @@ for s in compare_frf workflow scale_overall; do
   fi
   BUILD=$BUILD "$PY" "bench/$s.py" "$@" || { echo "FAIL $s"; status=1; }
 done
+echo "loadavg_end,\"$(cut -d' ' -f1-3 /proc/loadavg)\"" >> "$results/machine.csv.tmp"
+# a partial run (BENCH_ONLY) that ran no comparison keeps the old record
+if [ -z "${BENCH_ONLY:-}" ] || only compare_frf || only workflow || only scale_overall; then
+  mv "$results/machine.csv.tmp" "$results/machine.csv"
+  echo "== machine"; cat "$results/machine.csv"
+else
+  rm -f "$results/machine.csv.tmp"
+fi
 exit $status

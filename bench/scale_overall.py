@@ -5,7 +5,8 @@
 configurations (baseline, msa, mva, msa+mva) with a cabin of 2 crew and N
 passenger seats (the paper's seat and the Wan-Schimmels occupant, as in
 examples/helicopter/seats.yaml), N = 8, 10, ... 24, every one of the
-4 * 2^N seating distributions solved exactly.  The plant is one generated
+4 * 2^N seating distributions solved exactly (--no-report: the ratings
+and overall.csv, not the figures).  The plant is one generated
 n-state plant (bench/gen_plant.py, default n = 2000) with the channels of
 26 seats, so every point uses the same plant and the curve shows the
 enumeration alone.  Time: the whole process, median of --runs runs.  The
@@ -65,7 +66,7 @@ def main():
     ap.add_argument("--n", type=int, default=2000)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--smoke", action="store_true")
-    ap.add_argument("--rideq", default=os.path.join(ROOT, os.environ.get("BUILD", "build"), "rideq"))
+    ap.add_argument("--rideq", default=os.environ.get("RIDEQ") or os.path.join(ROOT, os.environ.get("BUILD", "build"), "rideq"))
     ap.add_argument("--work", default=os.path.join(ROOT, os.environ.get("BUILD", "build"), "bench"))
     ap.add_argument("--csv", default=os.path.join(HERE, "results", "scale_overall.csv"))
     ap.add_argument("--workflow-csv", default=os.path.join(HERE, "results", "workflow.csv"))
@@ -93,9 +94,10 @@ def main():
         sm = write_seatmap(wdir, npass)
         st = write_study(wdir, plant, sm, npass)
         walls, rss, cpu = [], 0.0, 0.0
+        load = os.getloadavg()[0]
         for _ in range(o.runs):
-            wt, r, rc, c = run_measured([o.rideq, "run", st, "--overall", "--threads", str(T),
-                                      "-o", os.path.join(wdir, "out-%d" % npass)])
+            wt, r, rc, c = run_measured([o.rideq, "run", st, "--overall", "--threads", str(T), "--no-report",
+                                         "-o", os.path.join(wdir, "out-%d" % npass)])
             if rc:
                 failed = True
                 break
@@ -109,12 +111,13 @@ def main():
         est = per_case * nd if per_case else float("nan")
         rows.append(dict(passenger_seats=npass, seats=npass + 2, distributions=nd, threads=T, runs=len(walls),
                          median_s=tm, min_s=min(walls), max_s=max(walls), ns_per_distribution=tm / nd * 1e9,
-                         peak_rss_mib=rss, cpu_per_wall=cpu / sum(walls), octave_extrapolated_s=est))
+                         peak_rss_mib=rss, cpu_per_wall=cpu / sum(walls), octave_extrapolated_s=est,
+                         loadavg_1min=load))
         print("%6d %14d %10.4g %10.4g %10.4g %14.4g %9.1f %16.3g" % (npass, nd, tm, min(walls), max(walls),
                                                                     tm / nd * 1e9, rss, est))
         sys.stdout.flush()
     cols = ["passenger_seats", "seats", "distributions", "threads", "runs", "median_s", "min_s", "max_s",
-            "ns_per_distribution", "peak_rss_mib", "cpu_per_wall", "octave_extrapolated_s"]
+            "ns_per_distribution", "peak_rss_mib", "cpu_per_wall", "octave_extrapolated_s", "loadavg_1min"]
     os.makedirs(os.path.dirname(o.csv), exist_ok=True)
     with open(o.csv + ".tmp", "w") as fh:
         fh.write(",".join(cols) + "\n")

@@ -12,17 +12,24 @@
 % seat surface; Wd, Wd, Wk, k = 1), and the performance index
 % PI = sqrt(sum a_v^2) / n_occupied (paper Eq. 16) is kept per distribution.
 %
-% Usage: octave-cli --no-gui --norc --quiet workflow.m SETUP.m OUT.csv
+% Usage: octave-cli --no-gui --norc --quiet workflow.m SETUP.m OUT.csv [NP]
 %   SETUP.m (written by workflow.py) defines plant_mat, net (struct of the
 %   networks' MAT-files from `rideq compile -o`), configs (names and device
 %   lists: network, ports, channels), seats (name, floor, crew), harmonics
 %   (frequency_hz, inputs, amplitude as complex peak values).
+%   NP (optional): comma-separated passenger counts; only the seating
+%   distributions with that many passengers are evaluated (a documented
+%   subset when the whole enumeration would take too long), all by default.
 % Writes OUT.csv: configuration, mask (bit i = passenger i seated), n_p, pi;
 % prints the wall time of the loop over cases (after loading) on stdout.
 pkg load control
 args = argv ();
 source (args{1});
 out_csv = args{2};
+np_keep = [];
+if (numel (args) >= 3 && ! isempty (args{3}))
+  np_keep = str2double (strsplit (args{3}, ","));
+endif
 
 % ISO 2631-1 Annex A (ISO 8041-1 Table 3): |Hh Hl Ht Hs| at f (Hz).
 function g = iso_weight (name, f)
@@ -126,13 +133,18 @@ Wd = iso_weight ("Wd", [harmonics.frequency_hz]);
 Wk = iso_weight ("Wk", [harmonics.frequency_hz]);
 
 % ---- every configuration x every seating distribution (timed) ----
-ncase = numel (configs) * 2^npass;
+masks = 0:2^npass - 1;
+if (! isempty (np_keep))
+  cnt = sum (dec2bin (masks, npass) == "1", 2)';
+  masks = masks(ismember (cnt, np_keep));
+endif
+ncase = numel (configs) * numel (masks);
 res_cfg = cell (ncase, 1);
 res = zeros (ncase, 3);
 row = 0;
 t0 = tic ();
 for c = 1:numel (configs)
-  for mask = 0:2^npass - 1
+  for mask = masks
     occ = [seats.crew];
     occ(passengers) = bitand (mask, 2.^(0:npass-1)) > 0;
     blocks = dev_blk{c};

@@ -12,21 +12,36 @@ distributions, every seat rated, the performance index (paper Eq. 16) of
 each distribution, and the overall rating (PI min/max/mean/std per
 passenger count).
 
-  rideq    `rideq run STUDY --overall -o DIR`: the whole process (parse,
-           plant FRF at the harmonic, every configuration and occupancy),
-           median of --runs runs
+  rideq    `rideq run STUDY --overall --no-report -o DIR`: the whole
+           process (parse, read the plant, plant FRF at the harmonic, every
+           configuration and occupancy, results files), median of --runs
+           runs; the headline ratio, being the same computation
+  rideq-report  the same without --no-report, as a user runs it: also
+           report.html and its SVG figures (frequency-response sweeps of
+           every seat), work the Octave path does not do
   octave   bench/workflow.m: for every case, connect() the plant and the
            blocks of `rideq compile -o` state-space models of the devices
            and seats, freqresp() at the harmonic, rate, PI; the time of that
            loop only (loading the plant and building the blocks excluded)
 
-Agreement: every passenger count's PI min, max and mean from Octave's 1024
-PIs against rideq's overall.csv (largest relative difference printed; the
-script fails above 1e-6).  Writes bench/results/workflow.csv.
+The conventional path costs about a second per case at n = 2000, so by
+default (--octave-np 0,1,7,8) Octave evaluates only the seating
+distributions with 0, 1, 7 or 8 passengers: 18 of the 256 per
+configuration, 72 cases, whole passenger-count classes (so their PI
+min/max/mean can be checked) and symmetric about 4 passengers (the same
+mean number of seated occupants, hence of connected blocks and states, as
+the full enumeration).  Its time for all 1024 cases is extrapolated as
+per-case time x 1024 and reported as such (column octave_cases_timed);
+--octave-np all runs the whole enumeration.
 
-Usage: workflow.py [--n 2000] [--runs 3] [--passengers K] [--smoke]
-  --smoke: n = 50, the crew and 2 passengers (16 cases), 1 run.  Octave
-  missing is a skip.
+Agreement: for every passenger count Octave evaluated, the PI min, max and
+mean of its distributions against rideq's overall.csv (largest relative
+difference printed; the script fails above 1e-6).  Writes
+bench/results/workflow.csv.
+
+Usage: workflow.py [--n 2000] [--runs 3] [--passengers K] [--octave-np LIST|all] [--smoke]
+  --smoke: n = 50, the crew and 2 passengers (16 cases), 1 run, every
+  distribution.  Octave missing is a skip.
 """
 import argparse
 import csv
@@ -223,12 +238,14 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--smoke", action="store_true", help="n = 50, 2 passengers (16 cases), 1 run")
     ap.add_argument("--passengers", type=int, default=None, help="keep the first K passenger seats")
-    ap.add_argument("--rideq", default=os.path.join(ROOT, os.environ.get("BUILD", "build"), "rideq"))
+    ap.add_argument("--octave-np", default="0,1,7,8",
+                    help="passenger counts Octave evaluates (comma-separated), or all")
+    ap.add_argument("--rideq", default=os.environ.get("RIDEQ") or os.path.join(ROOT, os.environ.get("BUILD", "build"), "rideq"))
     ap.add_argument("--work", default=os.path.join(ROOT, os.environ.get("BUILD", "build"), "bench"))
     ap.add_argument("--csv", default=os.path.join(HERE, "results", "workflow.csv"))
     o = ap.parse_args()
     if o.smoke:
-        o.n, o.runs, o.passengers = 50, 1, 2
+        o.n, o.runs, o.passengers, o.octave_np = 50, 1, 2, "all"
     wdir = os.path.abspath(os.path.join(o.work, "workflow-n%d" % o.n))
     os.makedirs(wdir, exist_ok=True)
     plant = os.path.abspath(ensure_plant(o.work, o.n, seats=10, name="plant-n%d-wf" % o.n, mtx=False))
@@ -236,32 +253,36 @@ def main():
     T = threads()
     print("workflow: %s; OMP_NUM_THREADS=OPENBLAS_NUM_THREADS=%d, rideq --threads %d; plant n=%d (21 inputs, "
           "40 outputs), examples/helicopter study" % (machine(), T, T, o.n))
-    # rideq
-    rdir = os.path.join(wdir, "rideq")
-    walls, rss, cpu = [], 0.0, 0.0
-    failed = False
-    for _ in range(o.runs):
-        wt, r, rc, c = run_measured([o.rideq, "run", study, "--overall", "--threads", str(T), "-o", rdir])
-        if rc:
-            failed = True
-            break
-        walls.append(wt)
-        rss = max(rss, r)
-        cpu += c
-    if failed:
-        print("workflow: rideq failed")
-        return 1
-    overall = read_overall(os.path.join(rdir, "overall.csv"))
-    nconf = len({k[0] for k in overall})
-    ncase = sum(v[3] for v in overall.values())
-    t_rq = median(walls)
-    rows = [dict(tool="rideq", n=o.n, cases=ncase, threads=T, runs=len(walls), median_s=t_rq, min_s=min(walls),
-                 max_s=max(walls), per_case_s=t_rq / ncase, peak_rss_mib=rss, max_reldiff="", ratio_to_rideq=1.0,
-                 process_s=sum(walls), cpu_per_wall=cpu / sum(walls))]
-    print("%-7s %6s %6s %10s %10s %12s %9s %11s %9s" % ("tool", "n", "cases", "median_s", "min_s", "per_case_s",
-                                                        "rss_MiB", "max_reldiff", "x_rideq"))
-    print("%-7s %6d %6d %10.4g %10.4g %12.4g %9.1f %11s %9.1f" % ("rideq", o.n, ncase, t_rq, min(walls),
-                                                                  t_rq / ncase, rss, "", 1.0))
+    # rideq: the same computation (--no-report), then the command as a user
+    # runs it by default (also report.html and its figures: extra work the
+    # Octave path does not do)
+    rows, failed = [], False
+    print("%-12s %6s %6s %10s %10s %12s %9s %11s %9s" % ("tool", "n", "cases", "median_s", "min_s", "per_case_s",
+                                                         "rss_MiB", "max_reldiff", "x_rideq"))
+    for tool, extra in (("rideq", ["--no-report"]), ("rideq-report", [])):
+        rdir = os.path.join(wdir, tool)
+        walls, rss, cpu = [], 0.0, 0.0
+        load = os.getloadavg()[0]
+        for _ in range(o.runs):
+            wt, r, rc, c = run_measured([o.rideq, "run", study, "--overall", "--threads", str(T), "-o", rdir] + extra)
+            if rc:
+                print("workflow: rideq failed")
+                return 1
+            walls.append(wt)
+            rss = max(rss, r)
+            cpu += c
+        overall = read_overall(os.path.join(rdir, "overall.csv"))
+        ncase = sum(v[3] for v in overall.values())
+        tm = median(walls)
+        rows.append(dict(tool=tool, n=o.n, cases=ncase, cases_timed=ncase, extrapolated=0, threads=T,
+                         runs=len(walls), median_s=tm, min_s=min(walls), max_s=max(walls), per_case_s=tm / ncase,
+                         peak_rss_mib=rss, max_reldiff="", ratio_to_rideq=tm / rows[0]["median_s"] if rows else 1.0,
+                         process_s=sum(walls), cpu_per_wall=cpu / sum(walls), loadavg_1min=load))
+        print("%-12s %6d %6d %10.4g %10.4g %12.4g %9.1f %11s %9.2f" % (tool, o.n, ncase, tm, min(walls),
+                                                                       tm / ncase, rss, "", rows[-1]["ratio_to_rideq"]))
+        sys.stdout.flush()
+    t_rq = rows[0]["median_s"]
+    t_rq_report = rows[1]["median_s"]
     oct_cmd = octave_cmd()
     if not oct_cmd:
         print("workflow: Octave (with its control package) not installed: skipped")
@@ -269,7 +290,10 @@ def main():
         setup_m, _, npass = setup(wdir, o.rideq, plant[:-5] + ".mat", study)
         ocsv = os.path.join(wdir, "octave-pi.csv")
         oout = os.path.join(wdir, "octave.txt")
-        wt, r, rc, c = run_measured(oct_cmd + [os.path.join(HERE, "workflow.m"), setup_m, ocsv], stdout=oout)
+        np_arg = "" if o.octave_np == "all" else o.octave_np
+        load = os.getloadavg()[0]
+        wt, r, rc, c = run_measured(oct_cmd + [os.path.join(HERE, "workflow.m"), setup_m, ocsv, np_arg],
+                                    stdout=oout)
         if rc:
             print("workflow: Octave failed")
             return 1
@@ -284,7 +308,10 @@ def main():
             for r_ in csv.DictReader(fh):
                 pis.setdefault((r_["configuration"], int(r_["n_p"])), []).append(float(r_["pi"]))
         diff = 0.0
+        keep = None if o.octave_np == "all" else {int(x) for x in o.octave_np.split(",") if x}
         for key, (mn, mx, mean, cnt) in overall.items():
+            if keep is not None and key[1] not in keep:
+                continue
             v = pis.get(key, [])
             if len(v) != cnt:
                 print("workflow: %s n_p=%d: Octave has %d distributions, rideq %d" % (key[0], key[1], len(v), cnt))
@@ -294,13 +321,20 @@ def main():
                 diff = max(diff, abs(a - b) / abs(b))
         if diff > TOL:
             failed = True
-        rows.append(dict(tool="octave", n=o.n, cases=int(info["cases"]), threads=T, runs=1, median_s=loop,
-                         min_s=loop, max_s=loop, per_case_s=loop / int(info["cases"]), peak_rss_mib=r,
-                         max_reldiff=diff, ratio_to_rideq=loop / t_rq, process_s=wt, cpu_per_wall=c / wt))
-        print("%-7s %6d %6d %10.4g %10.4g %12.4g %9.1f %11.2e %9.1f" % (
-            "octave", o.n, int(info["cases"]), loop, loop, loop / int(info["cases"]), r, diff, loop / t_rq))
-    cols = ["tool", "n", "cases", "threads", "runs", "median_s", "min_s", "max_s", "per_case_s", "peak_rss_mib",
-            "max_reldiff", "ratio_to_rideq", "process_s", "cpu_per_wall"]
+        timed = int(info["cases"])
+        per_case = loop / timed
+        full = per_case * ncase   # measured when timed == ncase, else extrapolated
+        rows.append(dict(tool="octave", n=o.n, cases=ncase, cases_timed=timed, threads=T, runs=1, median_s=full,
+                         min_s=full, max_s=full, per_case_s=per_case, peak_rss_mib=r,
+                         max_reldiff=diff, ratio_to_rideq=full / t_rq, ratio_to_rideq_report=full / t_rq_report,
+                         process_s=wt, cpu_per_wall=c / wt, extrapolated=int(timed < ncase), loop_s=loop,
+                         loadavg_1min=load))
+        print("%-12s %6d %6d %10.4g %10.4g %12.4g %9.1f %11.2e %9.1f%s" % (
+            "octave", o.n, ncase, full, full, per_case, r, diff, full / t_rq,
+            "" if timed == ncase else "  (%d cases timed in %.4g s, extrapolated to %d)" % (timed, loop, ncase)))
+    cols = ["tool", "n", "cases", "cases_timed", "extrapolated", "threads", "runs", "median_s", "min_s", "max_s",
+            "per_case_s", "peak_rss_mib", "max_reldiff", "ratio_to_rideq", "ratio_to_rideq_report", "process_s", "cpu_per_wall", "loop_s",
+            "loadavg_1min"]
     os.makedirs(os.path.dirname(o.csv), exist_ok=True)
     with open(o.csv + ".tmp", "w") as fh:
         fh.write(",".join(cols) + "\n")
