@@ -48,6 +48,14 @@ typedef enum rq_limit {
     RQ_LIMIT_ALIAS_NODES,  /* nodes created by alias expansion */
     RQ_LIMIT_EXPR_DEPTH,   /* nesting of expressions and param references */
     RQ_LIMIT_STRING,       /* bytes of one scalar */
+    RQ_LIMIT_ELEMENTS,     /* elements of one network */
+    RQ_LIMIT_DOFS,         /* degrees of freedom of one network (dense lowering) */
+    RQ_LIMIT_STATES,       /* states of one plant */
+    RQ_LIMIT_MATRIX_ENTRIES, /* rows x columns of a matrix read from a file
+                              * (process-wide: setting it on any session sets it
+                              * for every reader) */
+    RQ_LIMIT_CSV_ROWS,     /* data rows of a CSV file (rideq iso rate) */
+    RQ_LIMIT_CSV_COLS,     /* columns of a CSV file */
     RQ_LIMIT_COUNT
 } rq_limit;
 
@@ -646,6 +654,13 @@ void rq_results_print_json(const rq_results *r, FILE *out);
  * seat.SEAT.seat.P.  RQ_ERR_INPUT for a malformed path (reported on s); a
  * path that names nothing is an error when the study loads. */
 rq_status rq_session_set_override(rq_session *s, const char *path, double value);
+/* One command-line `--set PATH=VALUE` (rideq run): PATH as above, VALUE a
+ * number or an expression over the params of the study at study_path (as
+ * the file gives them) and the constants pi and g.  Errors are reported on s
+ * with the argument as their position ("--set PATH=VALUE: error: ..."); a
+ * path that names nothing is reported when the study loads.  *value (may be
+ * NULL) gets the value.  RQ_ERR_INPUT, RQ_ERR_NOMEM. */
+rq_status rq_session_set_override_arg(rq_session *s, const char *study_path, const char *arg, double *value);
 /* Report every override that no document took; returns how many. */
 int rq_session_check_overrides(rq_session *s);
 
@@ -807,6 +822,11 @@ void rq_overall_get_stats(const rq_overall *ov, rq_overall_stats *s);
  * "overall", rq_results_write writes overall.csv too, the table prints the
  * per-n_p summary (runtime/emit.c).  Borrows ov: it must outlive r's use. */
 void rq_results_set_overall(rq_results *r, const rq_overall *ov);
+/* Record the parameter overrides the run was loaded with (rideq run --set):
+ * results.json gets "overrides": [{"path", "value"}], in this order.
+ * Borrows paths and values: they must outlive r's use.  n = 0: none (the
+ * key is left out). */
+void rq_results_set_overrides(rq_results *r, size_t n, const char *const *paths, const double *values);
 
 /* ---- report (runtime/report.c) ---- */
 /*

@@ -12,7 +12,7 @@
 #include "cli.h"
 #include "jsonw.h"
 
-static const char usage[] = "usage: rideq compile FILE [--json] [-o OUT.json|OUT.mat|OUT.mtx]";
+static const char usage[] = "usage: rideq compile FILE [--json] [-o OUT.json|OUT.mat|OUT.mtx] [--limit NAME=N]...";
 
 static void help(void)
 {
@@ -26,8 +26,8 @@ static void help(void)
            "  -o OUT        also write the matrices: OUT.json (the --json document),\n"
            "                OUT.mat (MATLAB: A B C D inputs outputs states),\n"
            "                OUT.mtx (Matrix Market: OUT_A.mtx OUT_B.mtx OUT_C.mtx OUT_D.mtx)\n\n"
-           "Exit status: 0 ok, 1 numerical or write failure, 2 bad input or usage.\n",
-           usage);
+           "Exit status: 0 ok, 1 numerical or write failure, 2 bad input or usage.\n\n%s",
+           usage, rq_cli_limits_help);
 }
 
 static void json_matrix(rq_jsonw *w, const char *key, const double *a, size_t rows, size_t cols,
@@ -131,8 +131,13 @@ int rq_cmd_compile(int argc, char **argv)
 {
     const char *file = NULL, *outpath = NULL;
     int json = 0;
+    rq_cli_limits lim;
+    rq_cli_limits_init(&lim);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
+        int used = rq_cli_limits_option(&lim, argc, argv, &i, usage);
+        if (used < 0) return 2;
+        if (used) continue;
         if (rq_cli_is_help(a)) {
             help();
             return 0;
@@ -158,6 +163,7 @@ int rq_cmd_compile(int argc, char **argv)
         fprintf(stderr, "rideq: out of memory\n");
         return 1;
     }
+    rq_cli_limits_apply(&lim, s);
     rq_network *net = NULL;
     rq_status st = rq_network_compile_file(s, file, &net);
     int status = rq_cli_finish(s);

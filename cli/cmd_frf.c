@@ -16,7 +16,7 @@
 
 static const char usage[] =
     "usage: rideq frf FILE --drive PORT|INPUT[,...] [--output NAME]... [--config NAME] "
-    "(--freq F1,F2,... | --from A --to B --points N [--log]) [--json | --csv]";
+    "(--freq F1,F2,... | --from A --to B --points N [--log]) [--json | --csv] [--limit NAME=N]...";
 
 static void help(void)
 {
@@ -37,8 +37,8 @@ static void help(void)
            "  --from A --to B --points N [--log]   a linear or logarithmic grid\n"
            "  --json | --csv   machine-readable output (default: a table of\n"
            "                   magnitude and phase)\n\n"
-           "Exit status: 0 ok, 1 numerical failure, 2 bad input or usage.\n",
-           usage);
+           "Exit status: 0 ok, 1 numerical failure, 2 bad input or usage.\n\n%s",
+           usage, rq_cli_limits_help);
 }
 
 static const char *unit_of(rq_net_quantity q)
@@ -67,8 +67,8 @@ static const char *model_unit(const char *q)
 }
 
 /* Plant or study: unit forces at plant inputs (compiler/modelfrf.c). */
-static int model_frf(const char *file, const char *config, const char *drive, const double *f, size_t nf, int json,
-                     int csv, const char **names, size_t nnames)
+static int model_frf(const rq_cli_limits *lim, const char *file, const char *config, const char *drive,
+                     const double *f, size_t nf, int json, int csv, const char **names, size_t nnames)
 {
     char *copy = strdup(drive), *save = NULL;
     const char *drives[256];
@@ -76,6 +76,7 @@ static int model_frf(const char *file, const char *config, const char *drive, co
     if (!copy) return 1;
     for (char *t = strtok_r(copy, ",", &save); t && nd < 256; t = strtok_r(NULL, ",", &save)) drives[nd++] = t;
     rq_session *s = rq_session_new();
+    if (s) rq_cli_limits_apply(lim, s);
     rq_frf_table *t = NULL;
     char err[512] = "";
     rq_status st = s ? rq_model_frf(s, file, config, nd, drives, nf, f, &t, err, sizeof err) : RQ_ERR_NOMEM;
@@ -190,10 +191,15 @@ int rq_cmd_frf(int argc, char **argv)
         fprintf(stderr, "rideq: out of memory\n");
         return 1;
     }
+    rq_cli_limits lim;
+    rq_cli_limits_init(&lim);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char **slot = NULL;
         const char *opt = NULL;
+        int used = rq_cli_limits_option(&lim, argc, argv, &i, usage);
+        if (used < 0) goto out;
+        if (used) continue;
         if (rq_cli_is_help(a)) {
             help();
             rc = 0;
@@ -259,10 +265,11 @@ int rq_cmd_frf(int argc, char **argv)
         rc = 1;
         goto out;
     }
+    rq_cli_limits_apply(&lim, s);
     const char *kind = rq_document_kind(s, file);
     if (kind && (!strcmp(kind, "plant") || !strcmp(kind, "study"))) {
         rq_session_free(s);
-        rc = model_frf(file, config, drive, f, nf, json, csv, names, nnames);
+        rc = model_frf(&lim, file, config, drive, f, nf, json, csv, names, nnames);
         goto out;
     }
     if (config) {

@@ -27,7 +27,8 @@ static const char usage_rate[] =
     "                      [--weighting COLUMN=W]... [--posture seated|standing|recumbent]\n"
     "                      [--location seat|backrest|feet|head]\n"
     "                      [--purpose comfort|health|perception|sickness] [--exposure T]\n"
-    "                      [--tau S] [--settle S] [--health-b1 LO,HI] [--health-b2 LO,HI] [--json]";
+    "                      [--tau S] [--settle S] [--health-b1 LO,HI] [--health-b2 LO,HI] [--json]\n"
+    "                      [--limit csv-rows=N] [--limit csv-cols=N]";
 static const char usage_iso[] = "usage: rideq iso weights|rate [OPTIONS]  ('rideq iso weights --help')";
 
 /* ---- helpers ------------------------------------------------------------ */
@@ -450,8 +451,13 @@ static int cmd_rate(int argc, char **argv)
     const char *path = NULL;
     int json = 0;
     const char *fs_text = NULL;
+    rq_cli_limits lim;
+    rq_cli_limits_init(&lim);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
+        int used = rq_cli_limits_option(&lim, argc, argv, &i, u);
+        if (used < 0) return 2;
+        if (used) continue;
         if (rq_cli_is_help(a)) {
             printf("%s\n\nRate a measured acceleration history (CSV with a header row) per ISO 2631-1:\n"
                    "per axis a_w, MTVV (linear and exponential running r.m.s.), VDV, MSDV, peak and\n"
@@ -462,8 +468,8 @@ static int cmd_rate(int argc, char **argv)
                    "column named t, time or time_s.  FILE '-' reads standard input.\n"
                    "--exposure takes s, min or h (2h); --tau is the running r.m.s. time (1 s);\n"
                    "--settle ignores the first S seconds of filter output; --health-b1/--health-b2\n"
-                   "replace the caution-zone bounds (defaults 0.43,0.86 m/s^2 at 8 h and 8.5,17).\n",
-                   u);
+                   "replace the caution-zone bounds (defaults 0.43,0.86 m/s^2 at 8 h and 8.5,17).\n\n%s",
+                   u, rq_cli_limits_help);
             return 0;
         }
         const char *v = NULL;
@@ -560,6 +566,7 @@ static int cmd_rate(int argc, char **argv)
         fprintf(stderr, "rideq: out of memory\n");
         return 1;
     }
+    rq_cli_limits_apply(&lim, s);
     progress pg = {isatty(2), now_s(), 0};
     req.progress = on_progress;
     req.progress_ctx = &pg;

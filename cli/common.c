@@ -110,7 +110,8 @@ int rq_cli_finish(rq_session *s)
 }
 
 static const char *const limit_names[RQ_LIMIT_COUNT] = {
-    "file-bytes", "depth", "nodes", "alias-nodes", "expr-depth", "string-bytes"};
+    "file-bytes", "depth",  "nodes",          "alias-nodes", "expr-depth", "string-bytes",
+    "elements",   "dofs",   "states",         "matrix-entries", "csv-rows", "csv-cols"};
 
 const char rq_cli_limits_help[] =
     "input limits (each a positioned error with exit 2 when exceeded):\n"
@@ -120,7 +121,13 @@ const char rq_cli_limits_help[] =
     "  --limit nodes=N           YAML nodes in one file (default 2000000)\n"
     "  --limit alias-nodes=N     nodes reached through aliases (default 100000)\n"
     "  --limit expr-depth=N      nesting of expressions (default 100)\n"
-    "  --limit string-bytes=N    bytes in one scalar (default 65536)\n";
+    "  --limit string-bytes=N    bytes in one scalar (default 65536)\n"
+    "  --limit elements=N        elements of one network (default 200000)\n"
+    "  --limit dofs=N            degrees of freedom of one network (default 8192)\n"
+    "  --limit states=N          states of one plant (default 20000)\n"
+    "  --limit matrix-entries=N  rows x columns of a matrix file (default 100000000)\n"
+    "  --limit csv-rows=N        data rows of a CSV file (default 1000000000)\n"
+    "  --limit csv-cols=N        columns of a CSV file (default 4096)\n";
 
 void rq_cli_limits_init(rq_cli_limits *l)
 {
@@ -156,7 +163,7 @@ int rq_cli_limits_option(rq_cli_limits *l, int argc, char **argv, int *i, const 
             }
         }
         rq_cli_usage_error(usage, "unknown limit '%s' (file-bytes, depth, nodes, alias-nodes, expr-depth, "
-                                  "string-bytes)", v);
+                                  "string-bytes, elements, dofs, states, matrix-entries, csv-rows, csv-cols)", v);
         return -1;
     }
     return 0;

@@ -511,6 +511,14 @@ static void read_elements(elab *e)
 {
     const rq_node *els = rq_map_get(e->doc->root, "elements");
     if (!els || els->type != RQ_SEQ) return;
+    long long maxel = rq_session_limit(e->s, RQ_LIMIT_ELEMENTS);
+    if ((long long)els->n > maxel) {
+        rq_diag *d = rq_error(e->s, els->items[maxel]->span, "too-many-elements",
+                              "more than %lld elements in one network (raise the limit with --limit elements=N)",
+                              maxel);
+        rq_diag_note(e->s, d, "the network has %zu elements", els->n);
+        return;
+    }
     e->el = rq_salloc(e->s, (els->n + 1) * sizeof *e->el);
     size_t tab = 16;
     while (tab < 2 * els->n) tab *= 2;
@@ -682,6 +690,17 @@ static void assemble(elab *e)
         if (!e->nodes[i].fixed) n += (size_t)ncomp;
     for (size_t k = 0; k < e->ne; k++)
         if (e->el[k].type == E_MAXWELL) n += e->el[k].axial ? 1 : (size_t)popcount(e->el[k].mask);
+    long long maxdof = rq_session_limit(e->s, RQ_LIMIT_DOFS);
+    if ((long long)n > maxdof) {
+        const rq_pair *nodes = rq_map_pair(e->doc->root, "nodes");
+        rq_diag *d = rq_error(e->s, nodes ? nodes->key->span : e->doc->root->span, "too-many-dofs",
+                              "the network has %zu degrees of freedom, more than the limit of %lld "
+                              "(raise it with --limit dofs=N)",
+                              n, maxdof);
+        rq_diag_note(e->s, d, "its mass, damping and stiffness matrices are dense: %.3g MB each",
+                     (double)n * (double)n * 8e-6);
+        return;
+    }
     e->n = n;
     size_t nn = n ? n * n : 1;
     e->M = rq_salloc(e->s, nn * sizeof(double));

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "front.h"
+#include "matread.h"
 
 const rq_span rq_nospan = {{NULL, 0, 0}, {NULL, 0, 0}};
 
@@ -41,6 +42,12 @@ rq_session *rq_session_new(void)
     s->limit[RQ_LIMIT_ALIAS_NODES] = RQ_DEFAULT_MAX_ALIAS_NODES;
     s->limit[RQ_LIMIT_EXPR_DEPTH] = RQ_DEFAULT_MAX_EXPR_DEPTH;
     s->limit[RQ_LIMIT_STRING] = RQ_DEFAULT_MAX_STRING;
+    s->limit[RQ_LIMIT_ELEMENTS] = RQ_DEFAULT_MAX_ELEMENTS;
+    s->limit[RQ_LIMIT_DOFS] = RQ_DEFAULT_MAX_DOFS;
+    s->limit[RQ_LIMIT_STATES] = RQ_DEFAULT_MAX_STATES;
+    s->limit[RQ_LIMIT_MATRIX_ENTRIES] = (long long)rq_matrix_max_entries();
+    s->limit[RQ_LIMIT_CSV_ROWS] = RQ_DEFAULT_MAX_CSV_ROWS;
+    s->limit[RQ_LIMIT_CSV_COLS] = RQ_DEFAULT_MAX_CSV_COLS;
     return s;
 }
 
@@ -56,6 +63,8 @@ rq_status rq_session_set_limit(rq_session *s, rq_limit which, long long value)
 {
     if ((int)which < 0 || which >= RQ_LIMIT_COUNT || value <= 0) return RQ_ERR_INPUT;
     s->limit[which] = value;
+    /* the matrix readers take no session: their bound is process-wide */
+    if (which == RQ_LIMIT_MATRIX_ENTRIES) rq_matrix_set_max_entries((size_t)value);
     return RQ_OK;
 }
 

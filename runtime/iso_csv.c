@@ -27,7 +27,6 @@
 
 #define READ_CHUNK (1u << 20)
 #define MAX_LINE (16u << 20)
-#define MAX_COLUMNS 4096
 #define FRAME_BLOCK 4096
 #define PREBUF_ROWS 1024
 #define PROGRESS_ROWS (1ull << 16)
@@ -155,7 +154,7 @@ typedef struct ctx {
     char delim;
     size_t ncols;
     const char **names; /* header names (arena) */
-    int slot_of[MAX_COLUMNS]; /* column -> value slot or -1 */
+    int *slot_of;             /* column -> value slot or -1 (arena, ncols) */
     size_t nslots;
     size_t slot_col[NSLOT];   /* value slot -> column */
     int time_slot;            /* -1 when fs was given */
@@ -239,20 +238,24 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
     size_t nt = 0;
     for (size_t i = 0; i < n; i++) nt += line[i] == '\t';
     c->delim = nc ? ',' : ns ? ';' : nt ? '\t' : ',';
-    field *fl = rq_malloc(MAX_COLUMNS * sizeof *fl);
+    size_t k = split(line, n, c->delim, NULL, 0); /* count only */
+    long long maxcols = rq_session_limit(c->s, RQ_LIMIT_CSV_COLS);
+    if ((long long)k > maxcols) {
+        rq_error(c->s, at(c, lineno, 1), "csv-header",
+                 "%zu columns in the header, more than the limit of %lld (raise it with --limit csv-cols=N)", k,
+                 maxcols);
+        return -1;
+    }
+    field *fl = rq_malloc(k * sizeof *fl);
     if (!fl) {
         c->s->oom = 1;
         return -1;
     }
-    size_t k = split(line, n, c->delim, fl, MAX_COLUMNS);
-    if (k > MAX_COLUMNS) {
-        rq_error(c->s, at(c, lineno, 1), "csv-header", "more than %d columns in the header", MAX_COLUMNS);
-        rq_free(fl);
-        return -1;
-    }
+    split(line, n, c->delim, fl, k);
     c->ncols = k;
     c->names = rq_salloc(c->s, k * sizeof *c->names);
-    if (!c->names) {
+    c->slot_of = rq_salloc(c->s, k * sizeof *c->slot_of);
+    if (!c->names || !c->slot_of) {
         rq_free(fl);
         return -1;
     }
@@ -670,6 +673,7 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
     double t0 = 0.0, tprev = 0.0, dt = 0.0;
     size_t npre = 0, nfr = 0;
     unsigned long long rows = 0, bad_rows = 0;
+    unsigned long long maxrows = (unsigned long long)rq_session_limit(s, RQ_LIMIT_CSV_ROWS);
     if (!(fs > 0)) {
         pre = rq_malloc(PREBUF_ROWS * c->nslots * sizeof *pre);
         pre_line = rq_malloc(PREBUF_ROWS * sizeof *pre_line);
@@ -707,7 +711,11 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
                 if (too_many(c)) break;
                 continue;
             }
-            rows++;
+            if (++rows > maxrows) {
+                rq_error(s, at(c, lineno, 1), "csv-rows",
+                         "more than %lld data rows (raise the limit with --limit csv-rows=N)", maxrows);
+                break;
+            }
             if (req->progress && rows % PROGRESS_ROWS == 0)
                 req->progress(req->progress_ctx, rows,
                               total_bytes > 0 ? (double)(rd.bytes - (rd.len - rd.pos)) / total_bytes : -1.0);

@@ -31,6 +31,7 @@
 #include <matio.h>
 
 static atomic_size_t max_entries = RQ_MATRIX_MAX_ENTRIES;
+#define RAISE " (raise it with --limit matrix-entries=N)"
 
 size_t rq_matrix_set_max_entries(size_t n)
 {
@@ -315,7 +316,7 @@ rq_status rq_matrix_read_mtx(const char *path, rq_matrix *out, rq_read_err *err)
     size_t M = dim[0], N = dim[1], nnz = dim[2];
     long size_line = r.line;
     if (!size_ok(M, N)) {
-        set_err(err, size_line, 1, "a %zu x %zu matrix exceeds the limit of %zu entries", M, N,
+        set_err(err, size_line, 1, "a %zu x %zu matrix exceeds the limit of %zu entries" RAISE, M, N,
                 rq_matrix_max_entries());
         goto fail;
     }
@@ -675,7 +676,7 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, rq_matrix *out,
         goto done;
     }
     if (mv->rank == 2 && !size_ok(mv->dims[0], mv->dims[1])) {
-        set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries",
+        set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
                 var, mv->dims[0], mv->dims[1], rq_matrix_max_entries());
         goto done;
     }
@@ -696,7 +697,7 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, rq_matrix *out,
     }
     size_t M = mv->dims[0], N = mv->dims[1];
     if (!size_ok(M, N)) {
-        set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries",
+        set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
                 var, M, N, rq_matrix_max_entries());
         goto done;
     }

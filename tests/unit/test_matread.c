@@ -213,7 +213,8 @@ static void mat_classes(int v73)
     assert_string_equal(e.msg, "variable 'T' has 3 dimensions, expected a 2-d matrix");
     size_t old = rq_matrix_set_max_entries(5);
     assert_int_equal(rq_matrix_read_mat(p, "I", &m, &e), RQ_ERR_INPUT);
-    assert_string_equal(e.msg, "variable 'I': a 2 x 3 matrix exceeds the limit of 5 entries");
+    assert_string_equal(e.msg, "variable 'I': a 2 x 3 matrix exceeds the limit of 5 entries"
+             " (raise it with --limit matrix-entries=N)");
     rq_matrix_set_max_entries(old);
     /* not a MAT-file at all, and a missing file */
     const char *t = write_text("text.mat", "this is not a MAT-file\n");
@@ -339,9 +340,11 @@ static void test_mtx_errors(void **state)
     /* the entry limit */
     size_t old = rq_matrix_set_max_entries(10);
     read_bad(rd, "e19.mtx", "%%MatrixMarket matrix array real general\n4 4\n", 2, 1,
-             "a 4 x 4 matrix exceeds the limit of 10 entries");
+             "a 4 x 4 matrix exceeds the limit of 10 entries"
+             " (raise it with --limit matrix-entries=N)");
     read_bad(rd, "e20.mtx", "%%MatrixMarket matrix coordinate real general\n100000000000 100000000000 1\n", 2, 1,
-             "a 100000000000 x 100000000000 matrix exceeds the limit of 10 entries");
+             "a 100000000000 x 100000000000 matrix exceeds the limit of 10 entries"
+             " (raise it with --limit matrix-entries=N)");
     rq_matrix_set_max_entries(old);
     assert_int_equal(rq_matrix_max_entries(), RQ_MATRIX_MAX_ENTRIES);
     rq_matrix m;
