@@ -11,6 +11,8 @@
  *                     the rows of C with their quantity
  *   modal:            natural frequencies, damping ratios, modal masses and
  *                     mode shapes at the channels listed in `inputs:`
+ *   parametric:       state-space models on a grid of operating points,
+ *                     interpolated to the plant's point (plant_param.c)
  * `damping: {modal: zeta}` adds modal damping to network and modal plants.
  */
 #include <errno.h>
@@ -25,6 +27,7 @@
 #include "matread.h"
 #include "net.h"
 #include "plant.h"
+#include "plant_param.h"
 #include "studyc.h"
 
 /* A matrix field: file name (by extension) or inline rows. */
@@ -101,68 +104,98 @@ static int check_dims(rq_session *s, const rq_node *at, const char *what, const 
     return -1;
 }
 
+/* A, B, C, D of a `statespace:` mapping (inline rows, .mtx/.csv files or a
+ * MAT-file), unchecked against each other; D may come back empty (zero). */
+int rq_plant_ss_read(rq_session *s, const rq_doc *doc, const rq_node *src, rq_matrix m[4])
+{
+    static const char *const names[4] = {"A", "B", "C", "D"};
+    memset(m, 0, 4 * sizeof *m);
+    const rq_node *mat = rq_map_get(src, "mat");
+    if (mat) {
+        const rq_node *vars = rq_map_get(src, "variables");
+        const char *path = rq_path_join(s, doc->path, mat->text);
+        if (!path) return -1;
+        for (int k = 0; k < 4; k++) {
+            const rq_node *vn = rq_map_get(vars, names[k]);
+            rq_read_err e = {0, 0, ""};
+            if (rq_matrix_read_mat(path, vn ? vn->text : names[k], &m[k], &e) != 0) {
+                if (k == 3 && !vn && strstr(e.msg, "no variable")) continue; /* D optional */
+                rq_error(s, (vn ? vn : mat)->span, "matrix", "%s", e.msg);
+                return -1;
+            }
+        }
+        return 0;
+    }
+    for (int k = 0; k < 4; k++) {
+        const rq_node *mn = rq_map_get(src, names[k]);
+        if (!mn) {
+            if (k == 3) continue;
+            rq_error(s, src->span, "missing-key", "statespace source needs matrix %s (or 'mat:')", names[k]);
+            return -1;
+        }
+        if (read_matrix(s, doc, mn, names[k], &m[k]) != 0) return -1;
+    }
+    return 0;
+}
+
+/* Where to point at for a problem with matrix `which` of a statespace
+ * mapping: the matrix's own field, else the MAT-file, else the mapping. */
+const rq_node *rq_plant_ss_where(const rq_node *src, const char *which)
+{
+    const rq_node *n = rq_map_get(src, which);
+    if (n) return n;
+    n = rq_map_get(src, "mat");
+    return n ? n : src;
+}
+
+/* Shapes of A, B, C, D against each other and the channel lists (m inputs,
+ * q outputs). */
+int rq_plant_ss_check(rq_session *s, const rq_node *src, const rq_matrix m[4], size_t nin, size_t nout)
+{
+    size_t n = m[0].rows;
+    if (m[0].rows != m[0].cols) {
+        rq_error(s, rq_plant_ss_where(src, "A")->span, "dimension", "A must be square, got %zu x %zu", m[0].rows,
+                 m[0].cols);
+        return -1;
+    }
+    if (check_dims(s, rq_plant_ss_where(src, "B"), "B", &m[1], n, nin) ||
+        check_dims(s, rq_plant_ss_where(src, "C"), "C", &m[2], nout, n))
+        return -1;
+    if (m[3].v && check_dims(s, rq_plant_ss_where(src, "D"), "D", &m[3], nout, nin)) return -1;
+    return 0;
+}
+
+/* Channel names and output quantities of a state-space plant. */
+int rq_plant_ss_channels(rq_session *s, const rq_doc *doc, rq_plant *p)
+{
+    const rq_node *inputs = rq_map_get(doc->root, "inputs"), *outputs = rq_map_get(doc->root, "outputs");
+    if (names_from(s, inputs, &p->in_name, NULL, &p->m) || names_from(s, outputs, &p->out_name, &p->out_order, &p->p)) {
+        s->oom = 1;
+        return -1;
+    }
+    return 0;
+}
+
 static int source_statespace(rq_session *s, const rq_doc *doc, const rq_node *src, rq_plant *p)
 {
     const rq_node *inputs = rq_map_get(doc->root, "inputs"), *outputs = rq_map_get(doc->root, "outputs");
-    rq_matrix A = {0}, B = {0}, C = {0}, D = {0};
+    rq_matrix m[4];
     int rc = -1;
     if (!inputs || !outputs) {
         rq_error(s, src->span, "missing-key", "a statespace plant needs 'inputs:' and 'outputs:' naming B's columns and C's rows");
         return -1;
     }
-    const rq_node *mat = rq_map_get(src, "mat");
-    if (mat) {
-        const rq_node *vars = rq_map_get(src, "variables");
-        const char *path = rq_path_join(s, doc->path, mat->text);
-        const char *names[4] = {"A", "B", "C", "D"};
-        rq_matrix *dst[4] = {&A, &B, &C, &D};
-        for (int k = 0; k < 4; k++) {
-            const rq_node *vn = rq_map_get(vars, names[k]);
-            rq_read_err e = {0, 0, ""};
-            if (rq_matrix_read_mat(path, vn ? vn->text : names[k], dst[k], &e) != 0) {
-                if (k == 3 && !vn && strstr(e.msg, "no variable")) continue; /* D optional */
-                rq_error(s, (vn ? vn : mat)->span, "matrix", "%s", e.msg);
-                goto done;
-            }
-        }
-    } else {
-        const char *names[4] = {"A", "B", "C", "D"};
-        rq_matrix *dst[4] = {&A, &B, &C, &D};
-        for (int k = 0; k < 4; k++) {
-            const rq_node *mn = rq_map_get(src, names[k]);
-            if (!mn) {
-                if (k == 3) continue;
-                rq_error(s, src->span, "missing-key", "statespace source needs matrix %s (or 'mat:')", names[k]);
-                goto done;
-            }
-            if (read_matrix(s, doc, mn, names[k], dst[k]) != 0) goto done;
-        }
-    }
-    size_t n = A.rows, m = inputs->n, q = outputs->n;
-    const rq_node *loc = mat ? mat : src;
-    if (A.rows != A.cols) {
-        rq_error(s, (rq_map_get(src, "A") ? rq_map_get(src, "A") : loc)->span, "dimension", "A must be square, got %zu x %zu", A.rows, A.cols);
-        goto done;
-    }
-    if (check_dims(s, rq_map_get(src, "B") ? rq_map_get(src, "B") : loc, "B", &B, n, m) ||
-        check_dims(s, rq_map_get(src, "C") ? rq_map_get(src, "C") : loc, "C", &C, q, n))
-        goto done;
-    if (D.v && check_dims(s, rq_map_get(src, "D") ? rq_map_get(src, "D") : loc, "D", &D, q, m)) goto done;
-    if (B.cols != m) goto done;
+    if (rq_plant_ss_read(s, doc, src, m) != 0 || rq_plant_ss_check(s, src, m, inputs->n, outputs->n) != 0) goto done;
     p->form = RQ_PLANT_SS;
-    p->n = n;
-    p->A = A.v, A.v = NULL;
-    p->B = B.v, B.v = NULL;
-    p->C = C.v, C.v = NULL;
-    p->D = D.v, D.v = NULL;
-    if (names_from(s, inputs, &p->in_name, NULL, &p->m) || names_from(s, outputs, &p->out_name, &p->out_order, &p->p))
-        goto done;
+    p->n = m[0].rows;
+    p->A = m[0].v, m[0].v = NULL;
+    p->B = m[1].v, m[1].v = NULL;
+    p->C = m[2].v, m[2].v = NULL;
+    p->D = m[3].v, m[3].v = NULL;
+    if (rq_plant_ss_channels(s, doc, p) != 0) goto done;
     rc = 0;
 done:
-    rq_matrix_free(&A);
-    rq_matrix_free(&B);
-    rq_matrix_free(&C);
-    rq_matrix_free(&D);
+    for (int k = 0; k < 4; k++) rq_matrix_free(&m[k]);
     return rc;
 }
 
@@ -415,6 +448,7 @@ static rq_status plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out
     int rc;
     if (rq_map_get(src, "network")) rc = source_network(s, doc, src, p);
     else if (rq_map_get(src, "statespace")) rc = source_statespace(s, doc, rq_map_get(src, "statespace"), p);
+    else if (rq_map_get(src, "parametric")) rc = rq_plant_source_parametric(s, doc, rq_map_get(src, "parametric"), p);
     else rc = source_modal(s, doc, rq_map_get(src, "modal"), p);
     const rq_node *damp = rq_map_get(doc->root, "damping");
     if (rc == 0 && damp) {
@@ -438,6 +472,8 @@ static rq_status plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out
         }
     }
     if (rc == 0) rq_scope_warn_unused(s, doc->scope);
+    /* a source that failed without saying why ran out of memory */
+    if (rc != 0 && !rq_session_error_count(s)) s->oom = 1;
     if (rc != 0 || rq_session_error_count(s)) {
         rq_plant_free(p);
         return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
