@@ -240,7 +240,7 @@ static int operating_point(rq_session *s, const rq_doc *doc, const rq_node *at, 
 
 /* Place every entry of points: on the grid; report entries off the grid or
  * twice on a point, and grid points left without a model. */
-static int place_points(rq_session *s, const rq_doc *doc, const rq_node *pts, ptab *t)
+static int place_points(rq_session *s, const rq_doc *doc, const rq_node *src, const rq_node *pts, ptab *t)
 {
     int bad = 0;
     t->item = rq_salloc(s, (t->total + 1) * sizeof *t->item);
@@ -299,10 +299,11 @@ static int place_points(rq_session *s, const rq_doc *doc, const rq_node *pts, pt
     for (size_t f = 0; f < t->total; f++)
         if (t->item[f] == SIZE_MAX && missing++ == 0) first = f;
     if (missing) {
-        rq_diag *d = rq_error(s, pts->span, "missing-point", "no model at %s", label(s, t, first));
+        const rq_pair *pp = rq_map_pair(src, "points");
+        rq_diag *d = rq_error(s, pp->key->span, "missing-point", "no model at %s", label(s, t, first));
         if (t->d > 1)
-            rq_diag_note(s, d, "a %zu x %zu grid needs a model at every combination; %zu of the %zu are missing",
-                         t->g[0].n, t->g[1].n, missing, t->total);
+            rq_diag_note(s, d, "a %zu x %zu grid needs a model at every combination; %zu of its %zu points %s none",
+                         t->g[0].n, t->g[1].n, missing, t->total, missing == 1 ? "has" : "have");
         else if (missing > 1)
             rq_diag_note(s, d, "%zu of the %zu grid values have no model", missing, t->total);
         return -1;
@@ -322,7 +323,7 @@ static int same_shape(rq_session *s, const ptab *t, const rq_node *pts, size_t f
             rq_diag *d = rq_error(s, rq_plant_ss_where(ss, mat[k])->span, "dimension",
                                   "the model at %s has %zu %s, the model at %s has %zu", label(s, t, f), got[k], what[k],
                                   label(s, t, 0), ref[k]);
-            rq_diag_context(s, d, pts->items[t->item[0]]->span, "the model at %s", label(s, t, 0));
+            rq_diag_context(s, d, pts->items[t->item[0]]->span, "the model at %s is given here", label(s, t, 0));
             rq_diag_note(s, d, "every point of a parametric plant is a model in the same state coordinates");
             return -1;
         }
@@ -376,7 +377,7 @@ int rq_plant_source_parametric(rq_session *s, const rq_doc *doc, const rq_node *
         }
     for (size_t k = 0; k < t.d; k++)
         if (operating_point(s, doc, at, &t.g[k], method) != 0) bad = 1;
-    if (bad || place_points(s, doc, pts, &t) != 0) return -1;
+    if (bad || place_points(s, doc, src, pts, &t) != 0) return -1;
 
     /* Read every model in grid order (so that the sum does not depend on
      * the order of points:), check it, add it with its weight. */
