@@ -22,7 +22,8 @@
 
 static const char usage[] =
     "usage: rideq run STUDY... [-o DIR] [--json] [--monolithic] [--occupied SEAT,...] [--threads N] [--no-report]\n"
-    "                 [--overall[=auto|exhaustive|search]] [--restarts N] [--samples N] [--seed N]";
+    "                 [--set PATH=VALUE]... [--overall[=auto|exhaustive|search]] [--restarts N] [--samples N]\n"
+    "                 [--seed N]";
 
 static int parse_occupied(const rq_study *st, const char *list, unsigned char *occ)
 {
@@ -112,6 +113,8 @@ int rq_cmd_run(int argc, char **argv)
 {
     const char *file = NULL, *outdir = NULL, *occupied = NULL;
     int json = 0, mono = 0, nthreads = 0, overall = 0, no_report = 0, nfiles = 0;
+    int nset = 0;
+    const char *sets[256];
     rq_overall_options oo;
     rq_overall_options_init(&oo);
     rq_cli_limits lim;
@@ -131,6 +134,12 @@ int rq_cmd_run(int argc, char **argv)
                    "                      the seat sets of the overall rating it re-checks them\n"
                    "  --threads N         threads (0: all cores); results do not depend on it\n"
                    "  --no-report         do not write DIR/report.html and DIR/plots/ (docs/report.md)\n"
+                   "  --set PATH=VALUE    override a parameter for this run (repeatable), with the paths\n"
+                   "                      of sweeps: study.P, loads.P, seatmap.P, plant.P, plant.network.P,\n"
+                   "                      device.NAME.P (NAME may be a glob), occupant.P, seat.P,\n"
+                   "                      seat.SEAT.occupant.P, seat.SEAT.seat.P, or a numeric field\n"
+                   "                      (plant.damping.modal); VALUE a number or an expression over\n"
+                   "                      the study's params; results.json records them (docs/batch.md)\n"
                    "  --overall[=METHOD]  also the overall rating (paper Eq. 14-16, docs/overall.md):\n"
                    "                      PI min/max, mean and spread over the seating distributions\n"
                    "                      of every passenger count, and DIR/overall.csv; METHOD auto\n"
@@ -158,6 +167,12 @@ int rq_cmd_run(int argc, char **argv)
             mono = 1;
         } else if (!strcmp(a, "--no-report")) {
             no_report = 1;
+        } else if (!strncmp(a, "--set", 5) && (a[5] == 0 || a[5] == '=')) {
+            const char *v = rq_cli_optval(argc, argv, &i, "--set", usage);
+            if (!v) return 2;
+            if (nset == (int)(sizeof sets / sizeof sets[0]))
+                return rq_cli_usage_error(usage, "more than %zu --set options", sizeof sets / sizeof sets[0]);
+            sets[nset++] = v;
         } else if (!strcmp(a, "--overall")) {
             overall = 1;
         } else if (!strncmp(a, "--overall=", 10)) {
@@ -197,12 +212,18 @@ int rq_cmd_run(int argc, char **argv)
     if (!file) return rq_cli_usage_error(usage, "run needs a STUDY file");
     /* several studies, or a study that is a sweep, a population or a tuning:
      * the batch commands, with the same arguments */
+    if (nfiles > 1 && nset)
+        return rq_cli_usage_error(usage, "--set applies to one study; run the others without it");
     if (nfiles > 1) return rq_cmd_batch(argc, argv);
     {
         rq_session *ks = rq_session_new();
         int sweep = ks && (rq_document_has_key(ks, file, "sweep") || rq_document_has_key(ks, file, "population"));
         int opt = ks && rq_document_has_key(ks, file, "optimize");
         rq_session_free(ks);
+        if ((sweep || opt) && nset)
+            return rq_cli_usage_error(usage, "--set applies to a single evaluation; %s is a %s: put the parameter in "
+                                             "its %s section or in the study", file, sweep ? "sweep" : "tuning",
+                                      sweep ? "sweep:" : "optimize:");
         if (sweep) return rq_cmd_sweep(argc, argv);
         if (opt) return rq_cmd_optimize(argc, argv);
     }
@@ -210,10 +231,31 @@ int rq_cmd_run(int argc, char **argv)
     if (!s) return 2;
     rq_cli_limits_apply(&lim, s);
     rq_study *st = NULL;
-    rq_study_load(s, file, &st);
+    /* --set: every argument checked and evaluated before the study loads
+     * (which applies them); the paths and values are kept for results.json */
+    char **set_path = calloc((size_t)nset + 1, sizeof *set_path);
+    double *set_value = calloc((size_t)nset + 1, sizeof *set_value);
+    int set_bad = !set_path || !set_value;
+    for (int k = 0; set_path && set_value && k < nset; k++) { /* every bad one is reported */
+        const char *eq = strchr(sets[k], '=');
+        set_path[k] = strndup(sets[k], eq ? (size_t)(eq - sets[k]) : 0);
+        if (!set_path[k] || rq_session_set_override_arg(s, file, sets[k], &set_value[k]) != RQ_OK) set_bad = 1;
+    }
+    if (!set_bad) {
+        rq_study_load(s, file, &st);
+        if (st && nset && rq_session_check_overrides(s)) {
+            rq_study_free(st);
+            st = NULL;
+        }
+    }
     int status = rq_cli_finish(s);
     rq_session_free(s);
-    if (!st) return status ? status : 2;
+    if (!st) {
+        for (int k = 0; set_path && k < nset; k++) free(set_path[k]);
+        free(set_path);
+        free(set_value);
+        return status ? status : 2;
+    }
     unsigned char *occ = NULL;
     if (occupied) {
         occ = malloc(rq_study_seat_count(st) + 1);
@@ -268,6 +310,7 @@ int rq_cmd_run(int argc, char **argv)
         goto done;
     }
     if (ov) rq_results_set_overall(r, ov);
+    rq_results_set_overrides(r, (size_t)nset, (const char *const *)set_path, set_value);
     if (!outdir) {
         const char *slash = strrchr(file, '/');
         size_t n = slash ? (size_t)(slash - file) : 0;
@@ -307,6 +350,9 @@ int rq_cmd_run(int argc, char **argv)
     }
 done:
     if (caught) sigaction(SIGINT, &old_int, NULL);
+    for (int k = 0; k < nset; k++) free(set_path[k]);
+    free(set_path);
+    free(set_value);
     free(dflt);
     rq_results_free(r);
     rq_overall_free(ov);

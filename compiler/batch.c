@@ -49,6 +49,8 @@ typedef struct ovr_sym {
     long applied;          /* loads that took it */
     int has_probed;
     double probed;
+    int reported;          /* its resolution error was reported (a device in two
+                              configurations is loaded twice: say it once) */
     struct ovr_sym *next;
 } ovr_sym;
 
@@ -145,6 +147,55 @@ rq_status rq_session_set_override(rq_session *s, const char *path, double value)
         return RQ_ERR_INPUT;
     }
     return rq_override_add(s, path, value, rq_nospan, 0) < 0 ? (s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT) : RQ_OK;
+}
+
+/* `--set PATH=VALUE` of the command line.  The diagnostics of the argument
+ * (its path, its value, and later the path's resolution when the study
+ * loads) carry the argument itself as their "file" with no line, so they
+ * read "--set PATH=VALUE: error: ...".  VALUE is evaluated in the scope of
+ * the study as the file gives it (its params, overridden by nothing), like
+ * the values of a sweep; the study document is loaded for that with the
+ * session's overrides put aside, so the extra load applies none of them. */
+rq_status rq_session_set_override_arg(rq_session *s, const char *study_path, const char *arg, double *value)
+{
+    const char *label = rq_sprintf(s, "--set %s", arg);
+    if (!label) return RQ_ERR_NOMEM;
+    rq_span sp = {{label, 0, 0}, {label, 0, 0}};
+    const char *eq = strchr(arg, '=');
+    if (!eq || eq == arg || !eq[1]) {
+        rq_diag *d = rq_error(s, sp, "override-arg", "expected PATH=VALUE, e.g. --set device.msa_fl.m_b=20");
+        (void)d;
+        return RQ_ERR_INPUT;
+    }
+    const char *path = rq_sstrndup(s, arg, (size_t)(eq - arg)), *text = eq + 1;
+    if (!path) return RQ_ERR_NOMEM;
+    for (ovr_sym *o = s->ovr ? s->ovr->syms : NULL; o; o = o->next)
+        if (!strcmp(o->path, path)) {
+            rq_diag *d = rq_error(s, sp, "duplicate", "'%s' is set twice", path);
+            if (o->origin.start.file) rq_diag_note(s, d, "first by %s", o->origin.start.file);
+            return RQ_ERR_INPUT;
+        }
+    if (!is_ident_path(path) || !strchr(path, '.')) {
+        rq_diag *d = rq_error(s, sp, "override-path", "malformed parameter path '%s'", path);
+        rq_diag_note(s, d, "a path is ROLE.NAME, e.g. study.f_target, device.msa_fl.m_b, occupant.m1, plant.damping.modal");
+        return RQ_ERR_INPUT;
+    }
+    struct rq_ovr_table *keep = s->ovr;
+    s->ovr = NULL;
+    int errors = rq_session_error_count(s);
+    rq_doc *doc = rq_doc_load(s, study_path, "study", NULL, NULL, rq_nospan);
+    s->ovr = keep;
+    if (!doc) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
+    double v;
+    if (rq_eval_text(s, doc->scope, text, sp, &v) != 0 || rq_session_error_count(s) != errors)
+        return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
+    if (!isfinite(v)) {
+        rq_error(s, sp, "override-value", "the value of '%s' must be finite", path);
+        return RQ_ERR_INPUT;
+    }
+    if (rq_override_add(s, path, v, sp, 0) < 0) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
+    if (value) *value = v;
+    return RQ_OK;
 }
 
 int rq_session_check_overrides(rq_session *s)
@@ -462,6 +513,7 @@ static int apply_one(rq_session *s, ovr_res *r, rq_doc *doc)
             return 1;
         }
     }
+    if (o->reported++) return 1;
     const char *cands[512];
     size_t nc = rq_scope_names(doc->scope, cands, 512);
     rq_diag *d = rq_error(s, o->origin, "override-path", "'%s' is not a parameter%s of %s (%s)", name,

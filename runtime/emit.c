@@ -121,6 +121,13 @@ static void json_overall(rq_jsonw *w, const rq_results *r)
 
 void rq_results_set_overall(rq_results *r, const rq_overall *ov) { r->overall = ov; }
 
+void rq_results_set_overrides(rq_results *r, size_t n, const char *const *paths, const double *values)
+{
+    r->noverrides = paths && values ? n : 0;
+    r->override_path = paths;
+    r->override_value = values;
+}
+
 /* Returns 0, or -1 when a non-finite number would have been written. */
 static int write_json(const rq_results *r, FILE *out)
 {
@@ -198,6 +205,17 @@ static int write_json(const rq_results *r, FILE *out)
     }
     rq_jsonw_obj_end(&w);
     if (r->overall) json_overall(&w, r);
+    if (r->noverrides) {
+        rq_jsonw_key(&w, "overrides");
+        rq_jsonw_arr_begin(&w, 0);
+        for (size_t k = 0; k < r->noverrides; k++) {
+            rq_jsonw_obj_begin(&w);
+            rq_jsonw_kstr(&w, "path", r->override_path[k]);
+            rq_jsonw_knum(&w, "value", r->override_value[k]);
+            rq_jsonw_obj_end(&w);
+        }
+        rq_jsonw_arr_end(&w);
+    }
     rq_jsonw_obj_end(&w);
     rq_jsonw_end(&w);
     return w.nonfinite ? -1 : 0;

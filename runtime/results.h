@@ -40,6 +40,9 @@ struct rq_results {
     rq_conf_result *conf; /* st->nconf */
     double *pi;           /* paper Eq. 16 per configuration */
     const struct rq_overall *overall; /* borrowed (rq_results_set_overall), or NULL */
+    size_t noverrides;                /* rq_results_set_overrides (borrowed) */
+    const char *const *override_path;
+    const double *override_value;
 };
 
 /* Rate accelerations acc (3*nh) of one seat. */
