@@ -160,6 +160,7 @@ rq_status rq_net_seat(rq_session *s, const rq_network *seat, const char *floor_n
         rc = RQ_ERR_INPUT;
     }
 done:
+    if (rc == RQ_ERR_NOMEM) s->oom = 1; /* the callers report it from the session */
     rq_free(map);
     rq_free(outs);
     rq_free(M);

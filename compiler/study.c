@@ -23,6 +23,13 @@
 #include "study.h"
 #include "studyc.h"
 
+/* An allocation failed: the session reports "out of memory". */
+static int nomem(rq_session *s)
+{
+    s->oom = 1;
+    return -1;
+}
+
 static void attach_free(rq_rt_attach *a)
 {
     rq_free(a->name);
@@ -75,7 +82,7 @@ static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
     const rq_node *hs = rq_map_get(ld->root, "harmonics");
     int bad = 0;
     st->h = rq_calloc(hs->n, sizeof *st->h);
-    if (!st->h) return -1;
+    if (!st->h) return nomem(s);
     st->nh = hs->n;
     for (size_t i = 0; i < hs->n; i++) {
         const rq_node *h = hs->items[i];
@@ -97,7 +104,7 @@ static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
         const rq_node *forces = rq_map_get(h, "forces");
         rh->in = rq_malloc(forces->n * sizeof *rh->in);
         rh->amp = rq_malloc(forces->n * sizeof *rh->amp);
-        if (!rh->in || !rh->amp) return -1;
+        if (!rh->in || !rh->amp) return nomem(s);
         for (size_t k = 0; k < forces->n; k++) {
             const rq_pair *fp = &forces->pairs[k];
             long in = st->plant ? rq_plant_find_input(st->plant, fp->key->text) : 0; /* no plant: `check` */
@@ -138,7 +145,10 @@ static int attach_net(rq_session *s, const rq_plant *pl, rq_rt_attach *a, const 
     a->nports = np;
     a->chan = rq_malloc((np + 1) * sizeof *a->chan);
     a->pout = rq_malloc((np + 1) * sizeof *a->pout);
-    if (!a->chan || !a->pout) return -1;
+    if (!a->chan || !a->pout) {
+        s->oom = 1;
+        return -1;
+    }
     if (map) {
         /* every key must be a port (node name or label) */
         for (size_t i = 0; i < map->n; i++) {
@@ -190,7 +200,7 @@ static int attach_net(rq_session *s, const rq_plant *pl, rq_rt_attach *a, const 
         } else {
             chan = rq_sprintf(s, "%s.%s", prefix, comp);
         }
-        if (!chan) return -1;
+        if (!chan) return nomem(s);
         size_t out;
         long in = rq_plant_find_port(pl, chan, &out);
         if (in < 0) {
@@ -244,14 +254,14 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
     }
     int bad = 0;
     st->seat = rq_calloc(seats->n, sizeof *st->seat);
-    if (!st->seat) return -1;
+    if (!st->seat) return nomem(s);
     st->nseats = seats->n;
     for (size_t i = 0; i < seats->n; i++) {
         const rq_node *sn = seats->items[i];
         rq_rt_seat *seat = &st->seat[i];
         const rq_node *name = rq_map_get(sn, "name"), *floor = rq_map_get(sn, "floor");
         seat->name = rq_strdup(name->text);
-        if (!seat->name) return -1;
+        if (!seat->name) return nomem(s);
         for (size_t j = 0; j < i; j++)
             if (!strcmp(st->seat[j].name, name->text)) {
                 rq_diag *d = rq_error(s, name->span, "duplicate", "duplicate seat name '%s'", name->text);
@@ -313,7 +323,7 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
             sn2->at.name = rq_strdup(seat->name);
             sn2->rate_out = rq_network_find_output(sn2->at.net, "rating");
             sn2->rate_order = 2;
-            if (!sn2->at.name) return -1;
+            if (!sn2->at.name) return nomem(s);
             if (st->plant && attach_net(s, st->plant, &sn2->at, NULL, floor->text, floor->span,
                                         rq_sprintf(s, "seat '%s'", seat->name)) != 0)
                 bad++;
@@ -323,7 +333,7 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
             seat->rate_axis[a] = want[a];
             if (!want[a] || !st->plant) continue;
             char *ch = rq_sprintf(s, "%s.%c", floor->text, 'x' + a);
-            if (!ch) return -1;
+            if (!ch) return nomem(s);
             seat->floor_out[a] = rq_plant_find_output(st->plant, ch);
             if (seat->floor_out[a] < 0) {
                 rq_diag *d = rq_error(s, floor->span, "unknown-channel",
@@ -385,7 +395,7 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
     const rq_node *confs = rq_map_get(sd->root, "configurations");
     int bad = 0;
     st->conf = rq_calloc(confs->n, sizeof *st->conf);
-    if (!st->conf) return -1;
+    if (!st->conf) return nomem(s);
     st->nconf = confs->n;
     size_t max = 0;
     for (size_t i = 0; i < confs->n; i++) {
@@ -394,11 +404,11 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
     }
     const rq_node **list = rq_salloc(s, (max + 1) * sizeof *list);
     int *visiting = rq_salloc(s, (confs->n + 1) * sizeof *visiting);
-    if (!list || !visiting) return -1;
+    if (!list || !visiting) return nomem(s);
     for (size_t ci = 0; ci < confs->n; ci++) {
         rq_rt_config *c = &st->conf[ci];
         c->name = rq_strdup(confs->pairs[ci].key->text);
-        if (!c->name) return -1;
+        if (!c->name) return nomem(s);
         size_t n = 0;
         memset(visiting, 0, confs->n * sizeof *visiting);
         if (collect_devices(s, confs, ci, list, max, &n, visiting) != 0) {
@@ -406,7 +416,7 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
             continue;
         }
         c->dev = rq_calloc(n + 1, sizeof *c->dev);
-        if (!c->dev) return -1;
+        if (!c->dev) return nomem(s);
         for (size_t k = 0; k < n; k++) {
             const rq_node *dn = list[k];
             const rq_node *nm = rq_map_get(dn, "name");
@@ -417,7 +427,7 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
             }
             c->ndev++;
             a->name = rq_strdup(nm ? nm->text : rq_network_name(a->net));
-            if (!a->name) return -1;
+            if (!a->name) return nomem(s);
             if (attach_net(s, st->plant, a, rq_map_get(dn, "attach"), NULL, dn->span,
                            rq_sprintf(s, "device '%s'", a->name)) != 0)
                 bad++;
@@ -482,7 +492,10 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     st->eval_overall = ov && ov->boolean;
     if (oc) {
         st->eval_occ = rq_calloc(st->nseats + 1, 1);
-        if (!st->eval_occ) goto fail;
+        if (!st->eval_occ) {
+            nomem(s);
+            goto fail;
+        }
         for (size_t i = 0; i < oc->n; i++) {
             size_t k = 0;
             while (k < st->nseats && strcmp(st->seat[k].name, oc->items[i]->text) != 0) k++;

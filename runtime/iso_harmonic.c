@@ -153,6 +153,10 @@ static void fft(double *re, double *im, size_t n, int inverse, const double *cs,
 
 static double phase_of(unsigned long n, double u, size_t M)
 {
+    /* the signal has period M: the refinement brackets reach one sample
+     * either side of [0, M) */
+    if (u < 0.0) u += (double)M;
+    else if (u >= (double)M) u -= (double)M;
     double fl = floor(u);
     double q = (double)((n * (unsigned long)fl) % M) + (double)n * (u - fl);
     return 2.0 * PI * q / (double)M;
