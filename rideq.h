@@ -681,6 +681,7 @@ typedef struct rq_batch_options {
     /* Called after each point from one thread at a time (may be NULL). */
     void (*progress)(void *ctx, size_t done, size_t total);
     void *ctx;
+    int no_report;                  /* 1: no report.html and plots/ (runtime/sweep_report.c) */
 } rq_batch_options;
 void rq_batch_options_init(rq_batch_options *o);
 
@@ -694,9 +695,11 @@ typedef struct rq_batch_report {
 
 /* Evaluate the sweep (or population) into dir: points/HASH.json per point,
  * manifest.json, then sweep.csv and sweep.json (population.csv/.json for a
- * population) over the points present.  Points already in dir are not
- * computed again.  RQ_ERR_IO / RQ_ERR_NOMEM with a message in err; failed
- * points are counted in rep->failed and do not stop the others. */
+ * population) and, unless o->no_report, report.html with its figures in
+ * plots/ (runtime/sweep_report.c), over the points present.  Points already
+ * in dir are not computed again.  RQ_ERR_IO / RQ_ERR_NOMEM with a message
+ * in err; failed points are counted in rep->failed and do not stop the
+ * others. */
 rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_options *o, rq_batch_report *rep,
                        char *err, size_t errlen);
 /* Combine shard directories (same manifest) into out: the files a single
@@ -704,6 +707,10 @@ rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_option
  * manifests differ. */
 rq_status rq_sweep_merge(size_t ndirs, const char *const *dirs, const char *out, rq_batch_report *rep, char *err,
                          size_t errlen);
+/* The same with options: only o->no_report is read (o NULL: the report is
+ * written, as by a single run). */
+rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char *out, const rq_batch_options *o,
+                              rq_batch_report *rep, char *err, size_t errlen);
 
 /* Evaluate many studies at once (`rideq batch`), jobs at a time (0: all
  * cores), each into outdir/NAME (NAME: the file name without .yaml): a study
@@ -726,7 +733,8 @@ typedef struct rq_optimize_report {
     double seconds;
 } rq_optimize_report;
 /* Minimise the optimize: objective over its variables with NLopt (BOBYQA
- * or COBYLA) and write dir/optimize.json and dir/optimize-history.csv
+ * or COBYLA) and write dir/optimize.json, dir/optimize-history.csv and
+ * (unless o->no_report) dir/report.html with its figures in plots/
  * (points are not cached: they are many and cheap).
  * RQ_ERR_NUMERIC when NLopt fails or the objective cannot be evaluated at
  * the start. */

@@ -15,8 +15,8 @@
 
 #include "cli.h"
 
-static const char usage[] = "usage: rideq sweep STUDY [-o DIR] [--jobs N] [--shard K/N] [--quiet]";
-static const char ousage[] = "usage: rideq optimize STUDY [-o DIR] [--jobs N] [--quiet]";
+static const char usage[] = "usage: rideq sweep STUDY [-o DIR] [--jobs N] [--shard K/N] [--no-report] [--quiet]";
+static const char ousage[] = "usage: rideq optimize STUDY [-o DIR] [--jobs N] [--no-report] [--quiet]";
 
 /* DIR default: <study dir>/results/<study file name without .yaml> */
 static char *default_dir(const char *study)
@@ -38,7 +38,7 @@ static void progress(void *ctx, size_t done, size_t total)
 }
 
 static int parse_common(int argc, char **argv, int i, const char *use, const char **out, int *jobs, int *quiet,
-                        unsigned *k, unsigned *n, int allow_shard)
+                        int *no_report, unsigned *k, unsigned *n, int allow_shard)
 {
     const char *a = argv[i];
     if (!strcmp(a, "-o") || !strncmp(a, "-o=", 3) || !strcmp(a, "--output") || !strncmp(a, "--output=", 9)) {
@@ -69,27 +69,34 @@ static int parse_common(int argc, char **argv, int i, const char *use, const cha
         *quiet = 1;
         return i;
     }
+    if (no_report && !strcmp(a, "--no-report")) {
+        *no_report = 1;
+        return i;
+    }
     return -2;
 }
 
 int rq_cmd_sweep(int argc, char **argv)
 {
     const char *study = NULL, *out = NULL;
-    int jobs = 0, quiet = 0;
+    int jobs = 0, quiet = 0, no_report = 0;
     unsigned k = 0, n = 0;
     for (int i = 1; i < argc; i++) {
         if (rq_cli_is_help(argv[i])) {
             printf("%s\n\nEvaluate the sweep: or population: of a study, one full study evaluation per point.\n"
                    "Writes DIR/sweep.csv, DIR/sweep.json (and population.csv/.json), one file per point in\n"
-                   "DIR/points/ (a second run computes only the points missing) and DIR/manifest.json.\n"
+                   "DIR/points/ (a second run computes only the points missing), DIR/manifest.json, and\n"
+                   "DIR/report.html with DIR/plots/*.svg (heat maps of a 2-D grid, lines of a 1-D sweep,\n"
+                   "scatter of other points, percentiles of a population; docs/batch.md).\n"
                    "  -o DIR        output directory (default: results/NAME beside the study)\n"
                    "  --jobs N      points evaluated at once (default: all cores)\n"
                    "  --shard K/N   only the points i with i mod N = K-1 (merge with 'rideq merge')\n"
+                   "  --no-report   do not write report.html and plots/\n"
                    "  --quiet       no progress or summary\n",
                    usage);
             return 0;
         }
-        int r = parse_common(argc, argv, i, usage, &out, &jobs, &quiet, &k, &n, 1);
+        int r = parse_common(argc, argv, i, usage, &out, &jobs, &quiet, &no_report, &k, &n, 1);
         if (r == -1) return 2;
         if (r >= 0) {
             i = r;
@@ -120,6 +127,7 @@ int rq_cmd_sweep(int argc, char **argv)
     o.nthreads = jobs;
     o.shard_k = k;
     o.shard_n = n;
+    o.no_report = no_report;
     if (!quiet && isatty(2)) o.progress = progress;
     rq_batch_report rep;
     char err[1024];
@@ -144,20 +152,21 @@ int rq_cmd_sweep(int argc, char **argv)
 int rq_cmd_optimize(int argc, char **argv)
 {
     const char *study = NULL, *out = NULL;
-    int jobs = 0, quiet = 0;
+    int jobs = 0, quiet = 0, no_report = 0;
     unsigned k = 0, n = 0;
     for (int i = 1; i < argc; i++) {
         if (rq_cli_is_help(argv[i])) {
             printf("%s\n\nMinimise the optimize: objective of a study within the bounds of its variables with\n"
-                   "NLopt (BOBYQA by default).  Writes DIR/optimize.json and DIR/optimize-history.csv; every\n"
-                   "study evaluation is kept in DIR/points/, so a second run replays them.\n"
+                   "NLopt (BOBYQA by default).  Writes DIR/optimize.json, DIR/optimize-history.csv and\n"
+                   "DIR/report.html with DIR/plots/ (the objective and the variables at every evaluation).\n"
                    "  -o DIR        output directory (default: results/NAME beside the study)\n"
                    "  --jobs N      points of over: evaluated at once (default: all cores)\n"
+                   "  --no-report   do not write report.html and plots/\n"
                    "  --quiet       no summary\n",
                    ousage);
             return 0;
         }
-        int r = parse_common(argc, argv, i, ousage, &out, &jobs, &quiet, &k, &n, 0);
+        int r = parse_common(argc, argv, i, ousage, &out, &jobs, &quiet, &no_report, &k, &n, 0);
         if (r == -1) return 2;
         if (r >= 0) {
             i = r;
@@ -185,6 +194,7 @@ int rq_cmd_optimize(int argc, char **argv)
     rq_batch_options o;
     rq_batch_options_init(&o);
     o.nthreads = jobs;
+    o.no_report = no_report;
     rq_optimize_report rep;
     char err[1024];
     st = rq_optimize_run(b, dir, &o, &rep, err, sizeof err);
@@ -226,7 +236,7 @@ int rq_cmd_batch(int argc, char **argv)
             free(paths);
             return 0;
         }
-        int r = parse_common(argc, argv, i, busage, &out, &jobs, &quiet, &k, &n, 0);
+        int r = parse_common(argc, argv, i, busage, &out, &jobs, &quiet, NULL, &k, &n, 0);
         if (r == -1) {
             free(paths);
             return 2;

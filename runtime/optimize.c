@@ -273,6 +273,16 @@ rq_status rq_optimize_run(const rq_batch *b, const char *dir, const rq_batch_opt
         rc = RQ_ERR_IO;
         goto done;
     }
+    if (!o->no_report) {
+        char rerr[512];
+        rq_status rr = rq_optimize_report_write(b, c.nhist, c.hx, c.hf, x, rep->f, rep->stop, c.evals, dir, rerr,
+                                                sizeof rerr);
+        if (rr != RQ_OK) {
+            snprintf(err, errlen, "%s: cannot write the report: %s", dir, rerr);
+            rc = rr;
+            goto done;
+        }
+    }
     rc = RQ_OK;
 done:
     clock_gettime(CLOCK_MONOTONIC, &t1);

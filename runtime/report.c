@@ -1572,6 +1572,8 @@ static const char css[] =
     "p.note{font-size:13px;color:#4a4a4a}"
     "@media print{body{background:#ffffff}main{padding:0}figure{break-inside:avoid}}";
 
+const char *rq_report_css(void) { return css; }
+
 static void h_open(rq_svg *w, const char *tag, const char *cls)
 {
     rq_svg_open(w, tag);

@@ -999,8 +999,9 @@ done:
     return rc;
 }
 
-/* sweep.csv and sweep.json from dir's manifest and the point files there. */
-static int assemble(const char *dir, rq_batch_report *rep, char *err, size_t errlen)
+/* sweep.csv and sweep.json (population.*, and unless report is 0 report.html
+ * and plots/) from dir's manifest and the point files there. */
+static int assemble(const char *dir, int report, rq_batch_report *rep, char *err, size_t errlen)
 {
     manifest m;
     if (manifest_read(dir, &m, err, errlen) != 0) {
@@ -1111,6 +1112,13 @@ static int assemble(const char *dir, rq_batch_report *rep, char *err, size_t err
     }
     if (rq_atomic_commit(&aj) != 0) goto io;
     if (b->kind == RQ_SWEEP_POPULATION && present == b->npoints && write_population(&m, rec, dir) != 0) goto io;
+    if (report) {
+        char rerr[512];
+        if (rq_sweep_report_write(b, rec, have, dir, rerr, sizeof rerr) != RQ_OK) {
+            snprintf(err, errlen, "%s: cannot write the report: %s", dir, rerr);
+            goto done;
+        }
+    }
     rc = 0;
     goto done;
 io:
@@ -1232,7 +1240,7 @@ rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_option
         goto done;
     }
     size_t selected = rep->selected, reused = rep->reused, computed = rep->computed;
-    if (assemble(dir, rep, err, errlen) != 0) {
+    if (assemble(dir, !o->no_report, rep, err, errlen) != 0) {
         rc = RQ_ERR_IO;
         goto done;
     }
@@ -1292,6 +1300,12 @@ static int write_bytes(const char *path, const char *data, size_t len)
 
 rq_status rq_sweep_merge(size_t ndirs, const char *const *dirs, const char *out, rq_batch_report *rep, char *err,
                          size_t errlen)
+{
+    return rq_sweep_merge_with(ndirs, dirs, out, NULL, rep, err, errlen);
+}
+
+rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char *out, const rq_batch_options *o,
+                              rq_batch_report *rep, char *err, size_t errlen)
 {
     rq_batch_report dummy;
     if (!rep) rep = &dummy;
@@ -1375,7 +1389,7 @@ rq_status rq_sweep_merge(size_t ndirs, const char *const *dirs, const char *out,
         rep->selected++;
         if (found) rep->reused++;
     }
-    if (assemble(out, rep, err, errlen) != 0) {
+    if (assemble(out, !(o && o->no_report), rep, err, errlen) != 0) {
         rc = RQ_ERR_IO;
         goto done;
     }

@@ -192,6 +192,19 @@ int rq_point_save(const char *dir, const char *hash, const rq_pt_record *rec);
 /* Metric from its text ("msa:a_v.max"); -1 with a message in err. */
 int rq_metric_parse(const rq_batch *b, const char *text, rq_metric *m, char *err, size_t errlen);
 
+/* report.html and the figures in plots/ of a sweep or population in dir
+ * (runtime/sweep_report.c), drawn from the manifest's spec b and the point
+ * records only (rec[i] valid where have[i]), so every run and merge that
+ * assembles the same points writes the same bytes.  Files atomic;
+ * RQ_ERR_IO / RQ_ERR_NOMEM with a message in err. */
+rq_status rq_sweep_report_write(const rq_batch *b, const rq_pt_record *rec, const char *have, const char *dir,
+                                char *err, size_t errlen);
+/* The same for a tuning: the history (nhist evaluations, hx nhist x nvar,
+ * hf the objective, non-finite when it failed) and the optimum. */
+rq_status rq_optimize_report_write(const rq_batch *b, size_t nhist, const double *hx, const double *hf,
+                                   const double *xopt, double fopt, const char *stop, int evals, const char *dir,
+                                   char *err, size_t errlen);
+
 /* Set the BLAS to one thread for the whole process (batch runs parallelise
  * over points, and their results must not depend on the core count). */
 void rq_batch_single_thread_blas(void);
