@@ -1,11 +1,12 @@
 #!/bin/sh
 # Install the Debian packages rideq needs, only when something is missing.
 # Called by the Makefile before the first build; safe to run repeatedly.
-# Usage: tools/deps.sh [build|test|all|fuzz|leak|bench|bench-smoke]
+# Usage: tools/deps.sh [build|test|all|fuzz|leak|bench|bench-smoke|slurm]
 #   fuzz: clang and its libFuzzer runtime (`make fuzz`)
 #   leak: valgrind (`make leakcheck`)
 #   bench: Octave + control, NumPy, SciPy, PyYAML (`make bench`: bench/README.md)
 #   bench-smoke: the same without Octave (`make bench BENCH=smoke`)
+#   slurm: Slurm and munge for tests/cli/slurm.sh (optional: it skips without them)
 set -e
 what=${1:-build}
 build_pkgs="pkg-config libyaml-dev libopenblas-dev liblapacke-dev libmatio-dev libnlopt-dev"
@@ -14,6 +15,7 @@ fuzz_pkgs="clang libclang-rt-dev"
 leak_pkgs="valgrind"
 bench_py_pkgs="python3 python3-numpy python3-scipy python3-yaml"
 bench_pkgs="$bench_py_pkgs octave octave-control"
+slurm_pkgs="slurm-wlm munge"
 case "$what" in
   build) pkgs="$build_pkgs" ;;
   test|all) pkgs="$build_pkgs $test_pkgs" ;;
@@ -21,7 +23,8 @@ case "$what" in
   leak) pkgs="$build_pkgs $test_pkgs $leak_pkgs" ;;
   bench) pkgs="$build_pkgs $bench_pkgs" ;;
   bench-smoke) pkgs="$build_pkgs $bench_py_pkgs" ;;
-  *) echo "usage: $0 [build|test|all|fuzz|leak|bench|bench-smoke]" >&2; exit 2 ;;
+  slurm) pkgs="$build_pkgs $slurm_pkgs" ;;
+  *) echo "usage: $0 [build|test|all|fuzz|leak|bench|bench-smoke|slurm]" >&2; exit 2 ;;
 esac
 missing=""
 for p in $pkgs; do
