@@ -247,6 +247,12 @@ static int operating_point(rq_session *s, const rq_doc *doc, const rq_node *at, 
 static int place_points(rq_session *s, const rq_doc *doc, const rq_node *src, const rq_node *pts, ptab *t)
 {
     int bad = 0;
+    if (t->total > pts->n && t->total > 1000000) { /* too many to list which: do not allocate for them */
+        rq_error(s, rq_map_pair(src, "points")->key->span, "missing-point",
+                 "the grid has %zu points but 'points:' gives %zu model%s", t->total, pts->n,
+                 pts->n == 1 ? "" : "s");
+        return -1;
+    }
     t->item = rq_salloc(s, (t->total + 1) * sizeof *t->item);
     if (!t->item) return -1;
     for (size_t f = 0; f < t->total; f++) t->item[f] = SIZE_MAX;

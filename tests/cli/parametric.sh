@@ -8,10 +8,10 @@
 #   its generate.sh): at 80 kt the bytes of a statespace plant reading
 #   v080.mat; at 60 kt within 1e-3 of the network plant built at 60 kt with
 #   cubic interpolation (linear is not: the test can fail); a `use:` override
-#   of the airspeed; the sweep over airspeed (16 points) and its 80 kt row
-#   against `rideq run`; an airspeed beyond the grid fails that point of a
-#   sweep and is a positioned error for `run`; models of different sizes
-#   are a positioned error naming both points.
+#   of the airspeed, exported and read back; the sweep over airspeed (16
+#   points) and its 80 kt row against `rideq run`; an airspeed beyond the
+#   grid fails that point of a sweep and is a positioned error for `run`;
+#   models of different sizes are a positioned error naming both points.
 set -eu
 R=${RIDEQ:-build/rideq}
 R=$(cd "$(dirname "$R")" && pwd)/$(basename "$R")
@@ -140,6 +140,9 @@ sed 's/^  airspeed: 80 /  airspeed: 60 /' "$E/plant.yaml" > "$E/edit60.yaml"
 "$R" frf "$E/edit60.yaml" --drive hub.z,hub.x $OUTS $FE > "$T/e60.csv"
 "$R" frf "$E/linear60.yaml" --drive hub.z,hub.x $OUTS $FE > "$T/l60.csv"
 cmp "$T/p60.csv" "$T/e60.csv"               # use: override = the param edited in place
+"$R" export "$E/at60.yaml" -o "$T/x60.mat" > /dev/null   # the interpolated plant exports and reads back
+"$R" frf "$T/x60.yaml" --drive hub.z,hub.x $OUTS $FE > "$T/x60.csv"
+cmp "$T/p60.csv" "$T/x60.csv"
 $CMP "$T/n60.csv" "$T/p60.csv" 1e-3         # cubic: about 1e-4 here
 $CMP "$T/n60.csv" "$T/l60.csv" -1e-3        # linear: about 2e-2
 
