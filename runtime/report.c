@@ -2108,6 +2108,15 @@ static rq_status build_html(rep *R, char **out)
           rq_iso_purpose_name(st->rating.purpose), rq_iso_posture_name(st->rating.posture),
           rq_iso_location_name(st->rating.location), st->rating.exposure_s, r->monolithic ? "monolithic" : "interface",
           rq_version());
+    if (r->noverrides) { /* rideq run --set: the model is not the files alone */
+        char ov[900];
+        size_t n = 0;
+        ov[0] = '\0';
+        for (size_t k = 0; k < r->noverrides && n < sizeof ov; k++)
+            n += (size_t)snprintf(ov + n, sizeof ov - n, "%s%s = %.17g", k ? ", " : "", r->override_path[k],
+                                  r->override_value[k]);
+        h_fmt(&w, "p", "meta", "parameters overridden for this run: %s", ov);
+    }
     rq_svg_open(&w, "nav");
     h_open(&w, "ol", NULL);
     const char *ids[] = {"summary", "seats", "overall", "seatmaps", "frf", "weighting", "model"};

@@ -60,6 +60,12 @@ rec = doc["overrides"]
 assert rec == [{"path": "device.msa_*.m_b", "value": 20}, {"path": "device.msa_*.f", "value": 1.01 * 24.75}], rec
 assert "overrides" not in json.load(open(f"{d}/plain/results.json"))
 PY
+# the report says what was overridden (and a plain run's does not)
+"$R" run "$S" -o "$T/rep" --set study.m_msa=20 > /dev/null
+grep -q "parameters overridden for this run: study.m_msa = 20<" "$T/rep/report.html"
+xmllint --noout "$T/rep/report.html"
+"$R" run "$S" -o "$T/rep0" > /dev/null
+! grep -q "parameters overridden" "$T/rep0/report.html"
 # --json on stdout carries the record too; plant fields and per-seat paths take
 "$R" run "$S" -o "$T/j" --no-report --json --set plant.damping.modal=0.03 --set seat.CBN2L.occupant.m1=50 > "$T/j.json"
 python3 - "$T/j.json" <<'PY'
