@@ -158,6 +158,12 @@ int rq_plant_ss_check(rq_session *s, const rq_node *src, const rq_matrix m[4], s
                  m[0].cols);
         return -1;
     }
+    long long maxn = rq_session_limit(s, RQ_LIMIT_STATES);
+    if ((long long)n > maxn) {
+        rq_error(s, rq_plant_ss_where(src, "A")->span, "too-many-states",
+                 "the plant has %zu states, more than the limit of %lld (raise it with --limit states=N)", n, maxn);
+        return -1;
+    }
     if (check_dims(s, rq_plant_ss_where(src, "B"), "B", &m[1], n, nin) ||
         check_dims(s, rq_plant_ss_where(src, "C"), "C", &m[2], nout, n))
         return -1;
@@ -272,7 +278,10 @@ static int source_network(rq_session *s, const rq_doc *doc, const rq_node *src, 
     p->in_name = rq_calloc(nch + 1, sizeof *p->in_name);
     p->out_name = rq_calloc(nch + 1, sizeof *p->out_name);
     p->out_order = rq_calloc(nch + 1, sizeof *p->out_order);
-    if (!p->M || !p->Cv || !p->K || !p->V || !p->in_name || !p->out_name || !p->out_order) goto done;
+    if (!p->M || !p->Cv || !p->K || !p->V || !p->in_name || !p->out_name || !p->out_order) {
+        s->oom = 1;
+        goto done;
+    }
     memcpy(p->M, M, n * n * sizeof *M);
     memcpy(p->Cv, C, n * n * sizeof *C);
     memcpy(p->K, K, n * n * sizeof *K);
@@ -280,7 +289,10 @@ static int source_network(rq_session *s, const rq_doc *doc, const rq_node *src, 
     for (size_t i = 0; i < n; i++) {
         p->V[i + i * n] = 1.0;
         char *nm = rq_sprintf(s, "%s.%s", rq_network_dof_node(net, i), rq_network_dof_comp(net, i));
-        if (!nm || !(p->in_name[i] = rq_strdup(nm)) || !(p->out_name[i] = rq_strdup(nm))) goto done;
+        if (!nm || !(p->in_name[i] = rq_strdup(nm)) || !(p->out_name[i] = rq_strdup(nm))) {
+            s->oom = 1;
+            goto done;
+        }
     }
     for (size_t k = 0; k < nextra; k++) {
         const rq_pair *cp = &chans->pairs[k];
@@ -364,19 +376,33 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
         F.rows = fn->n;
         F.cols = 1;
         F.v = rq_malloc((fn->n + 1) * sizeof *F.v);
-        if (!F.v) goto done;
+        if (!F.v) {
+            s->oom = 1;
+            goto done;
+        }
         for (size_t i = 0; i < fn->n; i++)
             if (rq_eval(s, doc->scope, fn->items[i], &F.v[i]) != 0) goto done;
     } else if (read_matrix(s, doc, fn, "frequencies", &F) != 0) {
         goto done;
     }
     size_t nm = F.rows * F.cols;
+    /* a modal plant is 2 nm states once coupled */
+    long long maxn = rq_session_limit(s, RQ_LIMIT_STATES);
+    if ((long long)nm > maxn / 2) {
+        rq_error(s, fn->span, "too-many-states",
+                 "%zu modes make %zu states, more than the limit of %lld (raise it with --limit states=N)", nm, 2 * nm,
+                 maxn);
+        goto done;
+    }
     if (read_matrix(s, doc, sh, "shapes", &S) != 0) goto done;
     if (check_dims(s, sh, "the mode-shape matrix", &S, inputs->n, nm)) goto done;
     f = rq_malloc((nm + 1) * sizeof *f);
     z = rq_malloc((nm + 1) * sizeof *z);
     mu = rq_malloc((nm + 1) * sizeof *mu);
-    if (!f || !z || !mu) goto done;
+    if (!f || !z || !mu) {
+        s->oom = 1;
+        goto done;
+    }
     for (size_t k = 0; k < nm; k++) {
         f[k] = F.v[k];
         if (!(f[k] >= 0)) {
@@ -398,7 +424,10 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
     p->Cv = rq_calloc(nm * nm + 1, sizeof *p->Cv);
     p->K = rq_calloc(nm * nm + 1, sizeof *p->K);
     p->V = rq_malloc((nm * inputs->n + 1) * sizeof *p->V);
-    if (!p->M || !p->Cv || !p->K || !p->V) goto done;
+    if (!p->M || !p->Cv || !p->K || !p->V) {
+        s->oom = 1;
+        goto done;
+    }
     for (size_t k = 0; k < nm; k++) {
         double w = 2 * M_PI * f[k];
         p->M[k + k * nm] = mu[k];
@@ -406,8 +435,10 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
         p->K[k + k * nm] = w * w * mu[k];
         for (size_t c = 0; c < inputs->n; c++) p->V[k + c * nm] = S.v[c + k * S.rows];
     }
-    if (names_from(s, inputs, &p->in_name, NULL, &p->m) || names_from(s, inputs, &p->out_name, &p->out_order, &p->p))
+    if (names_from(s, inputs, &p->in_name, NULL, &p->m) || names_from(s, inputs, &p->out_name, &p->out_order, &p->p)) {
+        s->oom = 1;
         goto done;
+    }
     rc = 0;
 done:
     rq_matrix_free(&F);
@@ -450,6 +481,13 @@ static rq_status plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out
     else if (rq_map_get(src, "statespace")) rc = source_statespace(s, doc, rq_map_get(src, "statespace"), p);
     else if (rq_map_get(src, "parametric")) rc = rq_plant_source_parametric(s, doc, rq_map_get(src, "parametric"), p);
     else rc = source_modal(s, doc, rq_map_get(src, "modal"), p);
+    /* the states limit (docs/robustness.md): state-space order, modes */
+    if (rc == 0 && p->form != RQ_PLANT_MCK && (long long)p->n > s->limit[RQ_LIMIT_STATES]) {
+        rq_diag *d = rq_error(s, src->span, "limit", "the plant has %zu states, more than the limit of %lld", p->n,
+                              s->limit[RQ_LIMIT_STATES]);
+        rq_diag_note(s, d, "raise it with --limit states=N");
+        rc = -1;
+    }
     const rq_node *damp = rq_map_get(doc->root, "damping");
     if (rc == 0 && damp) {
         const rq_node *mz = rq_map_get(damp, "modal");
