@@ -89,7 +89,8 @@ echo "loadavg_end,\"$(cut -d' ' -f1-3 /proc/loadavg)\"" >> "$results/machine.csv
 # a partial run (BENCH_ONLY) that ran no comparison keeps the old record
 if [ -z "${BENCH_ONLY:-}" ] || only compare_frf || only workflow || only scale_overall; then
   mv "$results/machine.csv.tmp" "$results/machine.csv"
-  echo "== machine"; cat "$results/machine.csv"
+  echo "== summary (bench/summary.py $results: the tables of bench/README.md)"
+  "$PY" bench/summary.py "$results" || status=1
 else
   rm -f "$results/machine.csv.tmp"
 fi
