@@ -481,13 +481,6 @@ static rq_status plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out
     else if (rq_map_get(src, "statespace")) rc = source_statespace(s, doc, rq_map_get(src, "statespace"), p);
     else if (rq_map_get(src, "parametric")) rc = rq_plant_source_parametric(s, doc, rq_map_get(src, "parametric"), p);
     else rc = source_modal(s, doc, rq_map_get(src, "modal"), p);
-    /* the states limit (docs/robustness.md): state-space order, modes */
-    if (rc == 0 && p->form != RQ_PLANT_MCK && (long long)p->n > s->limit[RQ_LIMIT_STATES]) {
-        rq_diag *d = rq_error(s, src->span, "limit", "the plant has %zu states, more than the limit of %lld", p->n,
-                              s->limit[RQ_LIMIT_STATES]);
-        rq_diag_note(s, d, "raise it with --limit states=N");
-        rc = -1;
-    }
     const rq_node *damp = rq_map_get(doc->root, "damping");
     if (rc == 0 && damp) {
         const rq_node *mz = rq_map_get(damp, "modal");

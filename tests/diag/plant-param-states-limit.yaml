@@ -1,5 +1,5 @@
-# The interpolated plant is a state space like any other: the states limit
-# (--limit states=1 in the .args file) applies to it.
+# The states limit (--limit states=1 in the .args file) applies to the model
+# of every point, before the other points are read.
 rideq: 1
 kind: plant
 name: envelope-small
