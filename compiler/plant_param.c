@@ -37,37 +37,41 @@
 
 size_t rq_interp_min_points(rq_interp method) { return method == RQ_INTERP_CUBIC ? 4 : 2; }
 
-/* Solve T X = R in place (n x n each, column-major) by Gaussian elimination
- * with partial pivoting; T is the not-a-knot moment system of a strictly
- * increasing grid, which is nonsingular for n >= 4.  -1 on a zero pivot. */
-static int solve_dense(size_t n, double *T, double *R)
+/* Solve M u = rhs in place (rhs becomes u) for an n x n matrix with at
+ * most KL sub- and KU super-diagonals, by Gaussian elimination with
+ * partial pivoting in band storage (the pivoting fills KL more upper
+ * diagonals): row i keeps columns i-KL .. i+KL+KU.  O(n) time and memory.
+ * -1 on a zero pivot. */
+enum { KL = 2, KU = 2, BW = 2 * KL + KU + 1 };
+#define BAND(b, i, c) ((b)[(i) * BW + (size_t)((c) + KL - (i))])
+
+static int solve_band(size_t n, double *b, double *rhs)
 {
     for (size_t c = 0; c < n; c++) {
-        size_t piv = c;
-        for (size_t i = c + 1; i < n; i++)
-            if (fabs(T[i + c * n]) > fabs(T[piv + c * n])) piv = i;
-        if (T[piv + c * n] == 0) return -1;
+        size_t last = c + KL < n - 1 ? c + KL : n - 1, right = c + KL + KU < n - 1 ? c + KL + KU : n - 1, piv = c;
+        for (size_t i = c + 1; i <= last; i++)
+            if (fabs(BAND(b, i, c)) > fabs(BAND(b, piv, c))) piv = i;
+        if (BAND(b, piv, c) == 0) return -1;
         if (piv != c) {
-            for (size_t j = 0; j < n; j++) {
-                double t = T[c + j * n];
-                T[c + j * n] = T[piv + j * n], T[piv + j * n] = t;
-                t = R[c + j * n];
-                R[c + j * n] = R[piv + j * n], R[piv + j * n] = t;
+            for (size_t j = c; j <= right; j++) {
+                double t = BAND(b, c, j);
+                BAND(b, c, j) = BAND(b, piv, j), BAND(b, piv, j) = t;
             }
+            double t = rhs[c];
+            rhs[c] = rhs[piv], rhs[piv] = t;
         }
-        for (size_t i = c + 1; i < n; i++) {
-            double f = T[i + c * n] / T[c + c * n];
+        for (size_t i = c + 1; i <= last; i++) {
+            double f = BAND(b, i, c) / BAND(b, c, c);
             if (f == 0) continue;
-            for (size_t j = c; j < n; j++) T[i + j * n] -= f * T[c + j * n];
-            for (size_t j = 0; j < n; j++) R[i + j * n] -= f * R[c + j * n];
+            for (size_t j = c; j <= right; j++) BAND(b, i, j) -= f * BAND(b, c, j);
+            rhs[i] -= f * rhs[c];
         }
     }
     for (size_t c = n; c-- > 0;) {
-        for (size_t j = 0; j < n; j++) {
-            double v = R[c + j * n];
-            for (size_t k = c + 1; k < n; k++) v -= T[c + k * n] * R[k + j * n];
-            R[c + j * n] = v / T[c + c * n];
-        }
+        size_t right = c + KL + KU < n - 1 ? c + KL + KU : n - 1;
+        double v = rhs[c];
+        for (size_t j = c + 1; j <= right; j++) v -= BAND(b, c, j) * rhs[j];
+        rhs[c] = v / BAND(b, c, c);
     }
     return 0;
 }
@@ -76,51 +80,62 @@ int rq_interp_weights(rq_interp method, size_t n, const double *x, double xq, do
 {
     if (n < rq_interp_min_points(method) || !(xq >= x[0] && xq <= x[n - 1])) return -1;
     for (size_t i = 0; i < n; i++) w[i] = 0;
-    for (size_t j = 0; j < n; j++)
-        if (xq == x[j]) { /* both methods interpolate: exactly the knot's value */
-            w[j] = 1;
-            return 0;
-        }
-    size_t k = 0;
-    while (k + 2 < n && xq > x[k + 1]) k++;
+    size_t lo = 0, hi = n - 1; /* bisection: x[lo] <= xq <= x[hi], hi = lo + 1 */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (xq < x[mid]) hi = mid;
+        else lo = mid;
+    }
+    if (xq == x[lo] || xq == x[hi]) { /* both methods interpolate: exactly the knot's value */
+        w[xq == x[lo] ? lo : hi] = 1;
+        return 0;
+    }
+    size_t k = lo;
     double h = x[k + 1] - x[k], a = (x[k + 1] - xq) / h, b = (xq - x[k]) / h;
     w[k] = a;
     w[k + 1] = b;
     if (method == RQ_INTERP_LINEAR) return 0;
-    /* Moments (second derivatives) Mk = sum_j G[k, j] y_j from T G = R:
-     * interior rows the C2 conditions
+    /* Moments (second derivatives) M = T^-1 R y: interior rows of T and R
+     * the C2 conditions
      *   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1}
      *     = 6 ((y_{i+1} - y_i) / h_i - (y_i - y_{i-1}) / h_{i-1}),
      * first and last rows not-a-knot (the third derivative continuous at
      * x_1 and x_{n-2}): h_1 M_0 - (h_0 + h_1) M_1 + h_0 M_2 = 0 and its
-     * mirror.  Then on [x_k, x_{k+1}], with a, b the normalised distances,
-     *   S = a y_k + b y_{k+1} + h^2/6 ((a^3 - a) M_k + (b^3 - b) M_{k+1}). */
-    double *T = rq_calloc(2 * n * n, sizeof *T);
-    if (!T) return -1;
-    double *R = T + n * n;
+     * mirror.  On [x_k, x_{k+1}], with a, b the normalised distances,
+     *   S = a y_k + b y_{k+1} + ca M_k + cb M_{k+1},
+     *   ca = h^2/6 (a^3 - a),  cb = h^2/6 (b^3 - b),
+     * so the weights add R^T u with T^T u = ca e_k + cb e_{k+1}: one banded
+     * solve (T has two sub- and two super-diagonals at most). */
+    double *band = rq_calloc(n * BW + n, sizeof *band);
+    if (!band) return -1;
+    double *u = band + n * BW;
+#define TT(row, col, v) (BAND(band, (col), (row)) = (v)) /* T(row, col) into T^T */
     for (size_t i = 1; i + 1 < n; i++) {
         double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
-        T[i + (i - 1) * n] = h0;
-        T[i + i * n] = 2 * (h0 + h1);
-        T[i + (i + 1) * n] = h1;
-        R[i + (i - 1) * n] = 6 / h0;
-        R[i + i * n] = -6 / h0 - 6 / h1;
-        R[i + (i + 1) * n] = 6 / h1;
+        TT(i, i - 1, h0);
+        TT(i, i, 2 * (h0 + h1));
+        TT(i, i + 1, h1);
     }
     double h0 = x[1] - x[0], h1 = x[2] - x[1];
-    T[0] = h1;
-    T[0 + 1 * n] = -(h0 + h1);
-    T[0 + 2 * n] = h0;
+    TT(0, 0, h1);
+    TT(0, 1, -(h0 + h1));
+    TT(0, 2, h0);
     h0 = x[n - 2] - x[n - 3], h1 = x[n - 1] - x[n - 2];
-    T[(n - 1) + (n - 3) * n] = h1;
-    T[(n - 1) + (n - 2) * n] = -(h0 + h1);
-    T[(n - 1) + (n - 1) * n] = h0;
-    int rc = solve_dense(n, T, R);
-    if (rc == 0) {
-        double ca = h * h / 6 * (a * a * a - a), cb = h * h / 6 * (b * b * b - b);
-        for (size_t j = 0; j < n; j++) w[j] += ca * R[k + j * n] + cb * R[(k + 1) + j * n];
-    }
-    rq_free(T);
+    TT(n - 1, n - 3, h1);
+    TT(n - 1, n - 2, -(h0 + h1));
+    TT(n - 1, n - 1, h0);
+#undef TT
+    u[k] = h * h / 6 * (a * a * a - a);
+    u[k + 1] = h * h / 6 * (b * b * b - b);
+    int rc = solve_band(n, band, u);
+    if (rc == 0)
+        for (size_t i = 1; i + 1 < n; i++) { /* w += R^T u, R's rows 0 and n-1 are zero */
+            double r0 = 6 / (x[i] - x[i - 1]), r1 = 6 / (x[i + 1] - x[i]);
+            w[i - 1] += u[i] * r0;
+            w[i] -= u[i] * (r0 + r1);
+            w[i + 1] += u[i] * r1;
+        }
+    rq_free(band);
     return rc;
 }
 
@@ -178,15 +193,13 @@ static int read_grid(rq_session *s, const rq_doc *doc, gvar *g, rq_interp method
     if (!g->x || !g->w) return -1;
     for (size_t i = 0; i < g->n; i++)
         if (rq_eval(s, doc->scope, list->items[i], &g->x[i]) != 0) return -1;
-    for (size_t i = 1; i < g->n && !bad; i++) {
-        for (size_t j = 0; j < i && !bad; j++)
-            if (g->x[j] == g->x[i]) {
-                rq_diag *d = rq_error(s, list->items[i]->span, "grid", "grid of '%s': the value %.15g is listed twice",
-                                      name, g->x[i]);
-                rq_diag_context(s, d, list->items[j]->span, "first listed here");
-                bad = 1;
-            }
-        if (!bad && g->x[i] < g->x[i - 1]) {
+    for (size_t i = 1; i < g->n && !bad; i++) { /* strictly increasing: neighbours suffice */
+        if (g->x[i] == g->x[i - 1]) {
+            rq_diag *d = rq_error(s, list->items[i]->span, "grid", "grid of '%s': the value %.15g is listed twice",
+                                  name, g->x[i]);
+            rq_diag_context(s, d, list->items[i - 1]->span, "first listed here");
+            bad = 1;
+        } else if (g->x[i] < g->x[i - 1]) {
             rq_diag *d = rq_error(s, list->items[i]->span, "grid",
                                   "grid of '%s' must increase: %.15g follows %.15g", name, g->x[i], g->x[i - 1]);
             rq_diag_note(s, d, "list the grid values in increasing order (the points may come in any order)");
@@ -277,8 +290,13 @@ static int place_points(rq_session *s, const rq_doc *doc, const rq_node *src, co
                 ok = 0;
                 continue;
             }
-            for (size_t j = 0; j < g->n; j++)
-                if (g->x[j] == val) idx[v] = j;
+            size_t lo = 0, hi = g->n; /* bisection on the increasing grid */
+            while (lo < hi) {
+                size_t mid = lo + (hi - lo) / 2;
+                if (g->x[mid] < val) lo = mid + 1;
+                else hi = mid;
+            }
+            if (lo < g->n && g->x[lo] == val) idx[v] = lo;
             if (idx[v] == SIZE_MAX) {
                 rq_diag *d = rq_error(s, pp->val->span, "off-grid", "%s = %.15g is not a value of the grid of '%s'",
                                       pp->key->text, val, pp->key->text);

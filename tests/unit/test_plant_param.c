@@ -126,26 +126,33 @@ static double ref_spline(size_t n, const double *x, const double *y, double q)
 static void test_cubic_against_reference(void **state)
 {
     (void)state;
-    const double x[7] = {0, 20, 40, 80, 100, 130, 150};
-    double y[7], w[7];
-    for (int i = 0; i < 7; i++) y[i] = sin(x[i] / 30) + 0.01 * x[i];
-    for (double q = 0; q <= 150; q += 2.9) {
-        assert_int_equal(rq_interp_weights(RQ_INTERP_CUBIC, 7, x, q, w), 0);
-        double v = 0;
-        for (int i = 0; i < 7; i++) v += w[i] * y[i];
-        assert_true(fabs(v - ref_spline(7, x, y, q)) <= 1e-12);
+    double x[40], y[40], w[40];
+    const size_t sizes[3] = {5, 7, 40};
+    for (int c = 0; c < 3; c++) { /* non-uniform grids: steps of 10 to 40 */
+        size_t n = sizes[c];
+        x[0] = 0;
+        for (size_t i = 1; i < n; i++) x[i] = x[i - 1] + 10 + 30 * fabs(sin(3.7 * (double)i));
+        for (size_t i = 0; i < n; i++) y[i] = sin(x[i] / 30) + 0.01 * x[i];
+        for (double q = 0; q <= x[n - 1]; q += x[n - 1] / 53) {
+            assert_int_equal(rq_interp_weights(RQ_INTERP_CUBIC, n, x, q, w), 0);
+            double v = 0;
+            for (size_t i = 0; i < n; i++) v += w[i] * y[i];
+            assert_true(fabs(v - ref_spline(n, x, y, q)) <= 1e-12 * (1 + 0.01 * x[n - 1]));
+        }
+        /* a cubic polynomial is reproduced (the spline's exactness) */
+        for (size_t i = 0; i < n; i++) y[i] = 2 - 0.3 * x[i] + 1e-3 * x[i] * x[i] - 2e-6 * x[i] * x[i] * x[i];
+        double scale = 0;
+        for (size_t i = 0; i < n; i++) scale = fmax(scale, fabs(y[i]));
+        for (double q = 0; q <= x[n - 1]; q += x[n - 1] / 41) {
+            assert_int_equal(rq_interp_weights(RQ_INTERP_CUBIC, n, x, q, w), 0);
+            double v = 0;
+            for (size_t i = 0; i < n; i++) v += w[i] * y[i];
+            double want = 2 - 0.3 * q + 1e-3 * q * q - 2e-6 * q * q * q;
+            assert_true(fabs(v - want) <= 1e-12 * scale);
+        }
+        assert_int_equal(rq_interp_weights(RQ_INTERP_CUBIC, n, x, x[3], w), 0);
+        for (size_t i = 0; i < n; i++) assert_true(w[i] == (i == 3 ? 1.0 : 0.0));
     }
-    /* a cubic polynomial is reproduced (the spline's exactness) */
-    for (int i = 0; i < 7; i++) y[i] = 2 - 0.3 * x[i] + 1e-3 * x[i] * x[i] - 2e-5 * x[i] * x[i] * x[i];
-    for (double q = 0; q <= 150; q += 3.7) {
-        assert_int_equal(rq_interp_weights(RQ_INTERP_CUBIC, 7, x, q, w), 0);
-        double v = 0;
-        for (int i = 0; i < 7; i++) v += w[i] * y[i];
-        double want = 2 - 0.3 * q + 1e-3 * q * q - 2e-5 * q * q * q;
-        assert_true(fabs(v - want) <= 1e-12 * 70); /* |y| up to ~70 */
-    }
-    assert_int_equal(rq_interp_weights(RQ_INTERP_CUBIC, 7, x, 130, w), 0);
-    for (int i = 0; i < 7; i++) assert_true(w[i] == (i == 5 ? 1.0 : 0.0));
 }
 
 /* ---- plants from YAML ------------------------------------------------------ */
