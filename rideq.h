@@ -603,6 +603,9 @@ typedef struct rq_run_options {
     int nthreads;                   /* 0: all cores */
     const unsigned char *occupied;  /* per seat 1/0; NULL: the study's evaluate.occupied, else
                                      * every seat occupied (crew always) */
+    int keep_partial;               /* on a numerical failure of some configurations, still
+                                     * return the others: RQ_ERR_NUMERIC with *out set and
+                                     * rq_results_complete() == 0 (rq_results_write_partial) */
 } rq_run_options;
 void rq_run_options_init(rq_run_options *o);
 
@@ -611,6 +614,11 @@ void rq_run_options_init(rq_run_options *o);
  * frequency). */
 rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results **out, char *err, size_t errlen);
 void rq_results_free(rq_results *r);
+/* 1 when every configuration was evaluated; 0 for a partial result (only
+ * with keep_partial), whose failed configurations have no ratings. */
+int rq_results_complete(const rq_results *r);
+/* The reason configuration conf failed, or NULL when it was evaluated. */
+const char *rq_results_failure(const rq_results *r, size_t conf);
 
 typedef struct rq_seat_rating {
     int occupied;
@@ -633,6 +641,11 @@ double rq_results_rcond(const rq_results *r, size_t conf);
 /* results.json and seats.csv in dir (created if needed), each written
  * atomically; RQ_ERR_IO with errno set on failure. */
 rq_status rq_results_write(const rq_results *r, const char *dir);
+/* A partial result (rq_results_complete() == 0): only DIR/results.partial.json,
+ * with "complete": false and the failures; the files of an earlier good run
+ * are left as they are.  rq_results_write of a partial result does the same;
+ * of a complete one it removes a stale results.partial.json. */
+rq_status rq_results_write_partial(const rq_results *r, const char *dir);
 void rq_results_print_table(const rq_results *r, FILE *out);
 void rq_results_print_json(const rq_results *r, FILE *out);
 

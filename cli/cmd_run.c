@@ -109,6 +109,37 @@ static int parse_count(const char *opt, const char *v, double max, unsigned long
 
 /* ---- the command ------------------------------------------------------------ */
 
+/* Some configurations could not be evaluated (a numerical failure): say
+ * which and why, and keep the others in DIR/results.partial.json without
+ * touching the results of an earlier good run. */
+static void partial_result(rq_results *r, const rq_study *st, const char *file, const char *outdir, size_t nset,
+                           char **set_path, const double *set_value)
+{
+    size_t nconf = rq_study_config_count(st), nfail = 0;
+    for (size_t c = 0; c < nconf; c++) {
+        const char *why = rq_results_failure(r, c);
+        if (!why) continue;
+        fprintf(stderr, "%s: error: configuration '%s': %s\n", file, rq_study_config_name(st, c), why);
+        nfail++;
+    }
+    rq_results_set_overrides(r, nset, (const char *const *)set_path, set_value);
+    char *dflt = NULL;
+    if (!outdir) {
+        const char *slash = strrchr(file, '/');
+        size_t n = slash ? (size_t)(slash - file) : 0;
+        dflt = malloc(n + 16);
+        if (dflt) snprintf(dflt, n + 16, "%.*s%sresults", (int)n, file, n ? "/" : "");
+        outdir = dflt;
+    }
+    if (outdir && rq_results_write_partial(r, outdir) == RQ_OK)
+        fprintf(stderr, "rideq: %zu of %zu configurations evaluated: partial results in %s/results.partial.json "
+                        "(no results.json, seats.csv or report written)\n",
+                nconf - nfail, nconf, outdir);
+    else if (outdir)
+        fprintf(stderr, "rideq: error: cannot write the partial results to '%s': %s\n", outdir, strerror(errno));
+    free(dflt);
+}
+
 int rq_cmd_run(int argc, char **argv)
 {
     const char *file = NULL, *outdir = NULL, *occupied = NULL;
@@ -271,6 +302,7 @@ int rq_cmd_run(int argc, char **argv)
     rq_run_options o;
     rq_run_options_init(&o);
     o.monolithic = mono;
+    o.keep_partial = 1;
     o.nthreads = nthreads;
     o.occupied = occ;
     rq_results *r = NULL;
@@ -280,6 +312,11 @@ int rq_cmd_run(int argc, char **argv)
     char *dflt = NULL;
     rq_status rc = rq_study_run(st, &o, &r, err, sizeof err);
     free(occ);
+    if (rc == RQ_ERR_NUMERIC && r) {
+        partial_result(r, st, file, outdir, (size_t)nset, set_path, set_value);
+        exit_status = 1;
+        goto done;
+    }
     if (rc != RQ_OK) {
         fprintf(stderr, "%s: error: %s\n", file, err[0] ? err : rq_status_string(rc));
         exit_status = rc == RQ_ERR_NUMERIC ? 1 : 2;

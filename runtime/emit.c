@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "atomic.h"
 #include "enumerate.h"
@@ -41,7 +42,11 @@ static void json_seat(rq_jsonw *w, const rq_results *r, size_t c, size_t s)
     for (int i = 0; i < sr->ncomfort; i++) rq_jsonw_str(w, sr->comfort[i]);
     rq_jsonw_arr_end(w);
     rq_jsonw_knum(w, "vdv", sr->vdv);
-    rq_jsonw_knum(w, "vdv_rel", sr->vdv_rel);
+    if (!r->conf[st->baseline].failure) rq_jsonw_knum(w, "vdv_rel", sr->vdv_rel);
+    else { /* a partial result without its baseline */
+        rq_jsonw_key(w, "vdv_rel");
+        rq_jsonw_null(w);
+    }
     rq_jsonw_knum(w, "crest_factor", sr->crest_factor);
     rq_jsonw_key(w, "acceleration");
     rq_jsonw_obj_begin(w);
@@ -140,6 +145,21 @@ static int write_json(const rq_results *r, FILE *out)
     rq_jsonw_kstr(&w, "plant", st->plant->name);
     rq_jsonw_kstr(&w, "method", r->monolithic ? "monolithic" : "interface");
     rq_jsonw_kstr(&w, "baseline", st->conf[st->baseline].name);
+    if (r->nfailed) {
+        /* a partial result: the configurations that could not be evaluated
+         * and why; "configurations" holds only the others */
+        rq_jsonw_kbool(&w, "complete", 0);
+        rq_jsonw_key(&w, "failures");
+        rq_jsonw_arr_begin(&w, 0);
+        for (size_t c = 0; c < st->nconf; c++) {
+            if (!r->conf[c].failure) continue;
+            rq_jsonw_obj_begin(&w);
+            rq_jsonw_kstr(&w, "configuration", st->conf[c].name);
+            rq_jsonw_kstr(&w, "error", r->conf[c].failure);
+            rq_jsonw_obj_end(&w);
+        }
+        rq_jsonw_arr_end(&w);
+    }
     rq_jsonw_key(&w, "rating");
     rq_jsonw_obj_begin(&w);
     rq_jsonw_kstr(&w, "posture", rq_iso_posture_name(st->rating.posture));
@@ -185,6 +205,7 @@ static int write_json(const rq_results *r, FILE *out)
     rq_jsonw_key(&w, "configurations");
     rq_jsonw_obj_begin(&w);
     for (size_t c = 0; c < st->nconf; c++) {
+        if (r->conf[c].failure) continue;
         rq_jsonw_key(&w, st->conf[c].name);
         rq_jsonw_obj_begin(&w);
         rq_jsonw_key(&w, "devices");
@@ -283,8 +304,35 @@ static int write_overall_csv(const rq_results *r, FILE *f)
     return 0;
 }
 
+/* DIR/results.partial.json: what a run that failed in part did compute.
+ * results.json and the other files of a previous good run stay as they are. */
+rq_status rq_results_write_partial(const rq_results *r, const char *dir)
+{
+    if (rq_mkdir_p(dir) != 0) return RQ_ERR_IO;
+    size_t n = strlen(dir) + 32;
+    char *path = rq_malloc(n);
+    if (!path) return RQ_ERR_NOMEM;
+    snprintf(path, n, "%s/results.partial.json", dir);
+    rq_atomic a;
+    memset(&a, 0, sizeof a);
+    FILE *f = rq_atomic_open(&a, path);
+    rq_status rc = RQ_ERR_IO;
+    if (f) {
+        if (write_json(r, f) != 0) {
+            rq_atomic_abort(&a);
+            errno = EDOM;
+            rc = RQ_ERR_NUMERIC;
+        } else {
+            rc = rq_atomic_commit(&a) == 0 ? RQ_OK : RQ_ERR_IO;
+        }
+    }
+    rq_free(path);
+    return rc;
+}
+
 rq_status rq_results_write(const rq_results *r, const char *dir)
 {
+    if (r->nfailed) return rq_results_write_partial(r, dir);
     if (rq_mkdir_p(dir) != 0) return RQ_ERR_IO;
     size_t n = strlen(dir) + 32;
     char *path = rq_malloc(n);
@@ -310,8 +358,14 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
         if (rq_atomic_commit(&c) != 0) goto io;
     }
     if (rq_atomic_commit(&b) != 0 || rq_atomic_commit(&a) != 0) goto io;
+    /* a partial result of an earlier failed run no longer applies */
+    snprintf(path, n, "%s/results.partial.json", dir);
+    if (unlink(path) != 0 && errno != ENOENT) goto io_done;
     rq_free(path);
     return RQ_OK;
+io_done:
+    rq_free(path);
+    return RQ_ERR_IO;
 nonfinite:
     rq_atomic_abort(&a);
     rq_atomic_abort(&b);

@@ -27,6 +27,7 @@ typedef struct rq_conf_result {
     double rcond_min;     /* interface (or monolithic) system */
     double rcond_f_hz;
     rq_cplx *acc;         /* nseats * 3 * nh */
+    char *failure;        /* why it could not be evaluated (partial results), or NULL */
 } rq_conf_result;
 
 struct rq_results {
@@ -43,6 +44,7 @@ struct rq_results {
     size_t noverrides;                /* rq_results_set_overrides (borrowed) */
     const char *const *override_path;
     const double *override_value;
+    size_t nfailed;       /* configurations with a failure (partial results) */
 };
 
 /* Rate accelerations acc (3*nh) of one seat. */

@@ -87,6 +87,7 @@ void rq_results_free(rq_results *r)
     for (size_t c = 0; r->conf && c < r->st->nconf; c++) {
         rq_free(r->conf[c].seat);
         rq_free(r->conf[c].acc);
+        rq_free(r->conf[c].failure);
     }
     rq_free(r->conf);
     rq_free(r->poles);
@@ -176,7 +177,18 @@ static rq_status study_run(const rq_study *st, const rq_run_options *o, rq_resul
     if (!r->occ || !r->conf || !r->pi) goto fail;
     const unsigned char *want = o->occupied ? o->occupied : st->eval_occ;
     for (size_t s = 0; s < st->nseats; s++) r->occ[s] = st->seat[s].crew || !want || want[s];
-    if (!o->monolithic && (rc = rq_interface_new(st, o->nthreads, &ifc, err, errlen)) != RQ_OK) goto fail;
+    if (!o->monolithic && (rc = rq_interface_new(st, o->nthreads, &ifc, err, errlen)) != RQ_OK) {
+        /* nothing is evaluated, but the plant's poles still say why */
+        if (rc != RQ_ERR_NUMERIC || !o->keep_partial) goto fail;
+        for (size_t c = 0; c < st->nconf; c++) {
+            r->conf[c].name = st->conf[c].name;
+            if (!(r->conf[c].failure = rq_strdup(err[0] ? err : "numerical failure"))) goto nomem;
+        }
+        r->nfailed = st->nconf;
+        if ((rc = plant_poles(st, NULL, r)) != RQ_OK) goto fail;
+        *out = r;
+        return RQ_ERR_NUMERIC;
+    }
     if ((rc = plant_poles(st, ifc, r)) != RQ_OK) goto fail;
     for (size_t c = 0; c < st->nconf; c++) {
         rq_conf_result *cr = &r->conf[c];
@@ -190,6 +202,12 @@ static rq_status study_run(const rq_study *st, const rq_run_options *o, rq_resul
         rq_eval_out eo = {cr->acc, 1.0, 0};
         rc = o->monolithic ? rq_eval_monolithic(st, c, r->occ, &eo, err, errlen)
                            : rq_eval_coupled(st, ifc, c, r->occ, &eo, err, errlen);
+        if (rc == RQ_ERR_NUMERIC && o->keep_partial) {
+            if (!(cr->failure = rq_strdup(err[0] ? err : "numerical failure"))) goto nomem;
+            r->nfailed++;
+            err[0] = '\0';
+            continue;
+        }
         if (rc != RQ_OK) goto fail;
         cr->rcond_min = eo.rcond_min;
         cr->rcond_f_hz = st->nh ? st->h[eo.rcond_h].f_hz : 0;
@@ -209,15 +227,27 @@ static rq_status study_run(const rq_study *st, const rq_run_options *o, rq_resul
         }
         r->pi[c] = nocc ? sqrt(sum) / (double)nocc : 0.0;
     }
-    /* VDV relative to the baseline at the same seat (paper Eq. 12) */
-    for (size_t c = 0; c < st->nconf; c++)
-        for (size_t s = 0; s < st->nseats; s++) {
+    /* VDV relative to the baseline at the same seat (paper Eq. 12); none
+     * when the baseline itself failed */
+    for (size_t c = 0; c < st->nconf && !r->conf[st->baseline].failure; c++)
+        for (size_t s = 0; s < st->nseats && !r->conf[c].failure; s++) {
             double v0 = r->conf[st->baseline].seat[s].vdv;
             r->conf[c].seat[s].vdv_rel = c == st->baseline ? 1.0 : v0 > 0 ? r->conf[c].seat[s].vdv / v0 : 0.0;
         }
     rq_interface_free(ifc);
     *out = r;
+    if (r->nfailed) {
+        /* err: the first failure */
+        for (size_t c = 0; c < st->nconf; c++)
+            if (r->conf[c].failure) {
+                snprintf(err, errlen, "%s", r->conf[c].failure);
+                break;
+            }
+        return RQ_ERR_NUMERIC;
+    }
     return RQ_OK;
+nomem:
+    rc = RQ_ERR_NOMEM;
 fail:
     rq_interface_free(ifc);
     rq_results_free(r);
@@ -239,4 +269,9 @@ void rq_results_acc(const rq_results *r, size_t conf, size_t seat, size_t h, int
 }
 
 double rq_results_pi(const rq_results *r, size_t conf) { return r->pi[conf]; }
+int rq_results_complete(const rq_results *r) { return r->nfailed == 0; }
+const char *rq_results_failure(const rq_results *r, size_t conf)
+{
+    return conf < r->st->nconf ? r->conf[conf].failure : NULL;
+}
 double rq_results_rcond(const rq_results *r, size_t conf) { return r->conf[conf].rcond_min; }

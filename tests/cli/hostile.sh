@@ -18,7 +18,7 @@ python3 tests/hostile/gen.py "$T/h" --quick >/dev/null || fail "generator"
 if [ -n "${RQ_UNDER_VALGRIND:-}" ]; then
   opts="--no-ulimit --timeout 120 --write-timeout 240 --every 5"
 elif [ -n "${SANITIZE:-}" ]; then
-  opts="--no-ulimit --timeout 10"
+  opts="--no-ulimit --timeout 10 --wall-factor 3"
 else
   opts="--timeout 5 --mem-mib 1024"
 fi

@@ -76,6 +76,14 @@ EOF
 expect 0 '' "$R" frf "$T/plant.yaml" --drive f.z --freq 1 --limit matrix-entries=9
 expect 2 'A.mtx' "$R" frf "$T/plant.yaml" --drive f.z --freq 1 --limit matrix-entries=8
 
+# plant states: a state-space plant's order, twice a modal plant's modes
+expect 0 '' "$R" check --limit states=3 "$T/plant.yaml"
+expect 2 'plant.yaml:6:8: error: the plant has 3 states, more than the limit of 2' "$R" check --limit states=2 "$T/plant.yaml"
+expect 0 '' "$R" check --limit states=2 tests/cli/data/numeric/plant-damped.yaml
+expect 2 'plant-damped.yaml:9:18: error: 1 modes make 2 states, more than the limit of 1' \
+  "$R" check --limit states=1 tests/cli/data/numeric/plant-damped.yaml
+expect 2 'the plant has 3 states' "$R" frf "$T/plant.yaml" --drive f.z --freq 1 --limit states=2
+
 # CSV rows and columns of rideq iso rate
 awk 'BEGIN { print "t,x,y,z"; for (i = 0; i < 2000; i++) printf "%.3f,0.1,0.2,%.17g\n", i / 1000, sin(i / 10) }' > "$T/a.csv"
 expect 0 '' "$R" iso rate "$T/a.csv" --limit csv-rows=2000 --limit csv-cols=4

@@ -2,7 +2,8 @@
 """Run rideq on every case of a tests/hostile/gen.py manifest.
 
 usage: tests/hostile/run.py RIDEQ OUTDIR [--timeout S] [--write-timeout S]
-                            [--mem-mib N] [--no-ulimit] [--jobs N] [--every K]
+                            [--wall-factor F] [--mem-mib N] [--no-ulimit]
+                            [--jobs N] [--every K]
 
 (--every K runs every K-th case only, for slow runners such as valgrind.)
 
@@ -13,7 +14,9 @@ space limit of --mem-mib MiB (default 1024).  A case fails when rideq
   - is killed by a signal (a crash, an abort from a sanitizer, SIGXCPU),
   - takes longer than --timeout seconds (default 5) of wall time, or of CPU
     time for the commands that write results (their fsync calls are the
-    file system's time, bounded separately by --write-timeout, default 60),
+    file system's time, bounded separately by --write-timeout, default 60);
+    --wall-factor F allows F times --timeout of wall time (CPU time stays
+    bounded by --timeout): sanitizer runs on a loaded machine,
   - exits with a status other than 0 or 2 (`check`), or 0, 1 or 2 (the
     commands that compute numbers: 1 is the documented "cannot produce
     trustworthy numbers"), or exits non-zero without an error message,
@@ -47,13 +50,15 @@ ENV.setdefault("OPENBLAS_NUM_THREADS", "2")
 
 
 def parse_args(argv):
-    opts = {"timeout": 5.0, "write_timeout": 60.0, "mem": 1024, "ulimit": True, "jobs": 2, "every": 1}
+    opts = {"timeout": 5.0, "write_timeout": 60.0, "wall_factor": 1.0, "mem": 1024, "ulimit": True, "jobs": 2, "every": 1}
     pos = []
     i = 1
     while i < len(argv):
         a = argv[i]
         if a == "--timeout":
             opts["timeout"] = float(argv[i + 1]); i += 1
+        elif a == "--wall-factor":
+            opts["wall_factor"] = float(argv[i + 1]); i += 1
         elif a == "--write-timeout":
             opts["write_timeout"] = float(argv[i + 1]); i += 1
         elif a == "--mem-mib":
@@ -112,7 +117,7 @@ def run_case(rideq, out, case, opts):
     argv = command(rideq, case, work)
     limit = opts["timeout"]
     writes = bool(prev)
-    wall_limit = opts["write_timeout"] if writes else limit
+    wall_limit = opts["write_timeout"] if writes else limit * opts["wall_factor"]
 
     def limits():
         os.setsid()
@@ -180,8 +185,8 @@ def run_case(rideq, out, case, opts):
                                            os.path.relpath(pth, work))
     if cpu > limit:
         res["problems"].append("%.1f s of CPU time (limit %.0f s)" % (cpu, limit))
-    if not writes and wall > limit and not killed:
-        res["problems"].append("%.1f s (limit %.0f s)" % (wall, limit))
+    if not writes and wall > wall_limit and not killed:
+        res["problems"].append("%.1f s (limit %.0f s)" % (wall, wall_limit))
     if SANITIZER.search(stderr):
         res["problems"].append("sanitizer report")
     for dirpath, _, files in os.walk(work):
