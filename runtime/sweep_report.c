@@ -522,7 +522,7 @@ static rq_status fig_sweep1(srep *R, const char *body, const size_t *cols, size_
     }
     rq_svg_close(&w); /* clip */
     rq_svg_close(&w); /* panel */
-    rq_plot_legend(&w, 660, 50, nleg, items, 1, 110);
+    rq_plot_legend(&w, 656, 50, nleg, items, 1, 108);
     char cap[400];
     snprintf(cap, sizeof cap, "%s of each configuration against %s; the large circles mark each line's minimum.", body,
              b->param[0].path);
@@ -929,7 +929,7 @@ static rq_status fig_history(srep *R, double *xs, double *ys)
     rq_plot_legend_item items[3] = {{"evaluation", rq_plot_color(0), NULL, 2},
                                     {"best so far", rq_plot_color(5), "", 0},
                                     {"best", INK, NULL, 2}};
-    rq_plot_legend(&w, 660, 50, 3, items, 1, 110);
+    rq_plot_legend(&w, 656, 50, 3, items, 1, 108);
     char cap[400];
     snprintf(cap, sizeof cap, "The objective %s (%s over %zu point%s of over:) of every evaluation NLopt asked for, in "
                               "order, and the best so far; stopped: %s.",
