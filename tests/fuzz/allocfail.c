@@ -12,7 +12,8 @@
  * file is chosen by its kind:
  *
  *   network  rq_check_file, then rq_network_compile_file
- *   study    rq_check_file, then rq_study_load (and rq_study_run with --run)
+ *   study    rq_check_file, then rq_study_load (and rq_study_run with --run,
+ *            keeping partial results)
  *   other    rq_check_file
  *
  * usage: allocfail [--run] [--budget N] FILE...
@@ -91,7 +92,8 @@ static rq_status pass(const char *path, int kind)
         if (st == RQ_OK && do_run) {
             rq_run_options o;
             rq_run_options_init(&o);
-            o.nthreads = 1; /* the failure counter is process-global */
+            o.nthreads = 1;     /* the failure counter is process-global */
+            o.keep_partial = 1; /* and the partial-result path of a failing configuration */
             rq_results *res = NULL;
             st = rq_study_run(study, &o, &res, err_text, sizeof err_text);
             rq_results_free(res);

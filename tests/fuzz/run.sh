@@ -85,15 +85,16 @@ if [ "${ALLOCFAIL:-1}" != 0 ]; then
   log=$B/logs/allocfail.log
   start=$(date +%s)
   # every N for the small networks and a few bad inputs; a spread of 400 N
-  # over the 3-D airframe.  (Studies are left out until the study
-  # elaboration reports every allocation failure as out of memory:
-  # `allocfail --budget 300 examples/helicopter/study.yaml` shows the
-  # failures that end in "bad input" without a diagnostic.)
+  # over the 3-D airframe; a spread of 200 N over the example study and of
+  # 100 over a study with a failing configuration, each loaded and run
+  # (elaboration, coupling, rating: 19 000 allocations in the example)
   export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 OPENBLAS_NUM_THREADS=1
   if "$B/allocfail" examples/occupants/*.yaml examples/seats/*.yaml examples/absorbers/*.yaml \
        tests/diag/net-floating.yaml tests/diag/param-cycle.yaml tests/diag/use-unknown-param.yaml \
        >"$log" 2>&1 &&
-     "$B/allocfail" --budget 400 examples/helicopter/airframe.yaml >>"$log" 2>&1; then
+     "$B/allocfail" --budget 400 examples/helicopter/airframe.yaml >>"$log" 2>&1 &&
+     "$B/allocfail" --run --budget 200 examples/helicopter/study.yaml >>"$log" 2>&1 &&
+     "$B/allocfail" --run --budget 100 tests/cli/data/numeric/partial.yaml >>"$log" 2>&1; then
     echo "ok   allocfail: $(grep -c '^allocfail ' "$log") files, $(awk '/^allocfail /{n += $5} END {print n}' "$log") runs, $(( $(date +%s) - start )) s"
   else
     echo "FAIL allocfail (log: $log)"
