@@ -49,6 +49,7 @@ typedef struct ovr_sym {
     long applied;          /* loads that took it */
     int has_probed;
     double probed;
+    const char *expr;      /* --set: the VALUE text, evaluated over the study's params */
     int reported;          /* its resolution error was reported (a device in two
                               configurations is loaded twice: say it once) */
     struct ovr_sym *next;
@@ -193,7 +194,10 @@ rq_status rq_session_set_override_arg(rq_session *s, const char *study_path, con
         rq_error(s, sp, "override-value", "the value of '%s' must be finite", path);
         return RQ_ERR_INPUT;
     }
-    if (rq_override_add(s, path, v, sp, 0) < 0) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
+    long id = rq_override_add(s, path, v, sp, 0);
+    if (id < 0) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
+    ovr_sym *o = sym_by_id(s, id);
+    if (o && !(o->expr = rq_sstrdup(s, text))) return RQ_ERR_NOMEM;
     if (value) *value = v;
     return RQ_OK;
 }
@@ -522,6 +526,34 @@ static int apply_one(rq_session *s, ovr_res *r, rq_doc *doc)
     return 1;
 }
 
+/* The params a --set expression named were used (by the command line),
+ * though this load never evaluates the expression: no "never used" warning
+ * for them.  Names that are not params (pi, sqrt) are skipped. */
+static void mark_used(rq_session *s, rq_doc *doc, const char *expr)
+{
+    for (const char *p = expr; *p;) {
+        if (!((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || *p == '_')) {
+            p++;
+            continue;
+        }
+        const char *q = p;
+        while ((*q >= 'a' && *q <= 'z') || (*q >= 'A' && *q <= 'Z') || (*q >= '0' && *q <= '9') || *q == '_') q++;
+        char name[128];
+        double v;
+        if ((size_t)(q - p) < sizeof name) {
+            snprintf(name, sizeof name, "%.*s", (int)(q - p), p);
+            const char *all[512];
+            size_t na = rq_scope_names(doc->scope, all, 512);
+            for (size_t i = 0; i < na; i++)
+                if (!strcmp(all[i], name)) {
+                    (void)rq_scope_get(s, doc->scope, name, &v);
+                    break;
+                }
+        }
+        p = q;
+    }
+}
+
 int rq_override_apply(rq_session *s, rq_doc *doc, rq_span from)
 {
     struct rq_ovr_table *t = s->ovr;
@@ -529,7 +561,10 @@ int rq_override_apply(rq_session *s, rq_doc *doc, rq_span from)
     int top = s->include_depth == 0 && !from.start.file;
     if (top && !t->root_done) {
         t->root_done = 1;
-        for (ovr_sym *o = t->syms; o; o = o->next) bad += resolve_root(s, o, doc);
+        for (ovr_sym *o = t->syms; o; o = o->next) {
+            bad += resolve_root(s, o, doc);
+            if (o->expr) mark_used(s, doc, o->expr);
+        }
     }
     for (ovr_res *r = t->res; r; r = r->next) {
         int match = r->root ? top

@@ -37,9 +37,12 @@ run "$T/m.yaml" -o "$T/yaml-m"
 same "$T/set-m" "$T/yaml-m"
 # every MSA device's m_b (a glob), and an expression over the study's params
 edit "$T/d.yaml" 's|params: {f: f_target, m_b: m_msa}|params: {f: "1.01*f_target", m_b: 20}|'
-run "$S" -o "$T/set-d" --set 'device.msa_*.m_b=20' --set 'device.msa_*.f=1.01*f_target'
-run "$T/d.yaml" -o "$T/yaml-d"
+run "$S" -o "$T/set-d" --set 'device.msa_*.m_b=20' --set 'device.msa_*.f=1.01*f_target' 2> "$T/set-d.err"
+run "$T/d.yaml" -o "$T/yaml-d" 2> "$T/yaml-d.err"
 same "$T/set-d" "$T/yaml-d"
+# the same warnings: m_msa is unused either way; f_target is used by the expression
+grep -q "'m_msa' is never used" "$T/set-d.err" && grep -q "'m_msa' is never used" "$T/yaml-d.err"
+! grep -q "'f_target' is never used" "$T/set-d.err"
 # the override changes the answer (so the comparisons above can fail)
 run "$S" -o "$T/plain"
 ! cmp -s "$T/plain/seats.csv" "$T/set-d/seats.csv"
