@@ -16,6 +16,9 @@ FILE *rq_atomic_open(rq_atomic *a, const char *path)
     size_t n = strlen(path);
     a->path = rq_malloc(n + 1);
     a->tmp = rq_malloc(n + 32);
+    /* until the name is written, abort must not remove whatever the fresh
+     * block happens to spell (a previous path, say) */
+    if (a->tmp) a->tmp[0] = '\0';
     if (!a->path || !a->tmp) {
         rq_atomic_abort(a);
         errno = ENOMEM;
@@ -57,7 +60,7 @@ int rq_atomic_commit(rq_atomic *a)
 void rq_atomic_abort(rq_atomic *a)
 {
     if (a->f) fclose(a->f);
-    if (a->tmp) remove(a->tmp);
+    if (a->tmp && a->tmp[0]) remove(a->tmp);
     rq_free(a->tmp);
     rq_free(a->path);
     memset(a, 0, sizeof *a);
