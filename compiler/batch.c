@@ -779,7 +779,8 @@ static const char *rel_path(const char *path, const char *dir, size_t ndir)
 
 /* The study's content: the top-level file's tree without its batch
  * sections and doc:, and the text of every other file the session read
- * (the study it uses, plant, loads, networks, matrices), by relative path. */
+ * (the study it uses, plant, loads, networks) and the bytes of every matrix
+ * file it read (rq_data_file_add), by relative path. */
 static int base_hash(rq_session *s, const rq_node *raw, const char *study_path, char hex[65])
 {
     rq_sha256 h;
@@ -814,6 +815,45 @@ static int base_hash(rq_session *s, const rq_node *raw, const char *study_path, 
         rq_sha256_update(&h, tag, (size_t)len);
         rq_sha256_update(&h, v[i]->text, v[i]->len);
     }
+    /* and the bytes of every data file (matrices), by relative path */
+    n = 0;
+    for (const rq_source *d = s->data; d; d = d->next) n++;
+    const rq_source **dv = rq_salloc(s, (n + 1) * sizeof *dv);
+    unsigned char *buf = rq_malloc(1 << 16);
+    if (!dv || !buf) {
+        rq_free(buf);
+        s->oom = 1;
+        return -1;
+    }
+    k = 0;
+    for (const rq_source *d = s->data; d; d = d->next) dv[k++] = d;
+    for (size_t i = 1; i < k; i++)
+        for (size_t j = i; j > 0 && strcmp(rel_path(dv[j - 1]->path, study_path, ndir),
+                                           rel_path(dv[j]->path, study_path, ndir)) > 0; j--) {
+            const rq_source *t = dv[j];
+            dv[j] = dv[j - 1];
+            dv[j - 1] = t;
+        }
+    for (size_t i = 0; i < k; i++) {
+        const char *rp = rel_path(dv[i]->path, study_path, ndir);
+        rq_sha256_update(&h, "\ndata:", 6);
+        rq_sha256_update(&h, rp, strlen(rp));
+        FILE *f = fopen(dv[i]->path, "rb");
+        if (!f) {
+            rq_sha256_update(&h, "\nunreadable", 11); /* the run will say why */
+            continue;
+        }
+        size_t got, total = 0;
+        while ((got = fread(buf, 1, 1 << 16, f)) > 0) {
+            rq_sha256_update(&h, buf, got);
+            total += got;
+        }
+        fclose(f);
+        char tag[32];
+        int len = snprintf(tag, sizeof tag, "\n%zu", total);
+        rq_sha256_update(&h, tag, (size_t)len);
+    }
+    rq_free(buf);
     rq_sha256_hex(&h, hex);
     return 0;
 }

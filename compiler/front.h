@@ -222,6 +222,10 @@ typedef struct rq_source {
     size_t len;
     struct rq_source *next;
 } rq_source;
+/* Note a data file (a matrix file) the session read; its bytes enter the
+ * content hash of sweeps (compiler/batch.c), so that a changed file is not
+ * served from an earlier run. */
+void rq_data_file_add(rq_session *s, const char *path);
 
 struct rq_session {
     rq_arena *arena;
@@ -233,6 +237,7 @@ struct rq_session {
     int oom;              /* sticky out-of-memory flag */
     long long limit[RQ_LIMIT_COUNT];
     rq_source *sources;
+    rq_source *data; /* data files read (matrices): path only, for the batch content hash */
     const char *include_stack[RQ_DEFAULT_MAX_INCLUDE + 1]; /* canonical paths */
     const char *include_path[RQ_DEFAULT_MAX_INCLUDE + 1];  /* as shown to the user */
     rq_span include_from[RQ_DEFAULT_MAX_INCLUDE + 1];

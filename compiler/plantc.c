@@ -63,6 +63,7 @@ static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const
                  what, n->text);
         return -1;
     }
+    rq_data_file_add(s, path);
     if (rc != 0) {
         if (e.line > 0) {
             rq_span sp = {{path, e.line, e.col > 0 ? e.col : 1}, {path, e.line, (e.col > 0 ? e.col : 1) + 1}};
@@ -115,6 +116,7 @@ int rq_plant_ss_read(rq_session *s, const rq_doc *doc, const rq_node *src, rq_ma
         const rq_node *vars = rq_map_get(src, "variables");
         const char *path = rq_path_join(s, doc->path, mat->text);
         if (!path) return -1;
+        rq_data_file_add(s, path);
         for (int k = 0; k < 4; k++) {
             const rq_node *vn = rq_map_get(vars, names[k]);
             rq_read_err e = {0, 0, ""};

@@ -125,6 +125,20 @@ void rq_source_add(rq_session *s, const char *path, const char *text, size_t len
     s->sources = src;
 }
 
+void rq_data_file_add(rq_session *s, const char *path)
+{
+    for (const rq_source *d = s->data; d; d = d->next)
+        if (!strcmp(d->path, path)) return;
+    rq_source *d = rq_salloc(s, sizeof *d);
+    const char *p = rq_sstrdup(s, path);
+    if (!d || !p) return; /* the session is out of memory and says so */
+    d->path = p;
+    d->text = NULL;
+    d->len = 0;
+    d->next = s->data;
+    s->data = d;
+}
+
 const rq_source *rq_source_find(const rq_session *s, const char *path)
 {
     if (!path) return NULL;

@@ -9,6 +9,7 @@
  */
 #include "export.h"
 #include "atomic.h"
+#include "matread.h"
 #include "mem.h"
 
 #include <errno.h>
@@ -124,7 +125,7 @@ int rq_export_mat(const char *path, const rq_export_matrix *m, size_t nm,
     snprintf(tmp, cap, "%s.tmp.%ld", path, (long)getpid());
     remove(tmp);
     errno = 0;
-    mat_t *mat = Mat_CreateVer(tmp, NULL, MAT_FT_MAT5); /* default "MATLAB 5.0 MAT-file" header */
+    mat_t *mat = Mat_CreateVer(tmp, RQ_MAT_HEADER, MAT_FT_MAT5); /* no date: reproducible bytes */
     int rc = -1, e = EIO;
     if (mat) {
         rc = write_vars(mat, m, nm, names, nn);

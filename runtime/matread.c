@@ -774,7 +774,9 @@ rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const 
     if (!tmp) return RQ_ERR_NOMEM;
     snprintf(tmp, n + 32, "%s.tmp.%ld", path, (long)getpid());
     remove(tmp);
-    mat_t *mat = Mat_CreateVer(tmp, NULL, v73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
+    /* a fixed header text: libmatio's default carries the time of day, so
+     * the same matrices would give different bytes on every run */
+    mat_t *mat = Mat_CreateVer(tmp, RQ_MAT_HEADER, v73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
     if (!mat) {
         rq_free(tmp);
         return RQ_ERR_IO;

@@ -20,6 +20,9 @@
 
 #include "rideq.h"
 
+/* The header text of every MAT-file rideq writes (no date: reproducible). */
+#define RQ_MAT_HEADER "MATLAB 5.0 MAT-file, Created by: rideq " RIDEQ_VERSION
+
 /* Default largest rows * cols a reader accepts (8e8 bytes of doubles). */
 #define RQ_MATRIX_MAX_ENTRIES ((size_t)100000000)
 
