@@ -22,7 +22,6 @@
  */
 #include "report.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -30,11 +29,11 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "atomic.h"
 #include "enumerate.h"
 #include "frf.h"
 #include "la_hess.h"
 #include "mem.h"
+#include "page.h"
 #include "plant.h"
 #include "plot.h"
 #include "results.h"
@@ -58,13 +57,8 @@ static const struct {
                       {0.5, 1.0, "fairly uncomfortable"}, {0.8, 1.6, "uncomfortable"},
                       {1.25, 2.5, "very uncomfortable"},  {2.0, INFINITY, "extremely uncomfortable"}};
 
-typedef struct fig {
-    char file[128];       /* under plots/ */
-    char title[160];
-    char *caption;        /* plain text */
-    char *svg;            /* the document */
-    int section;
-} fig;
+typedef rq_fig fig; /* runtime/page.h; section is one of SEC_* */
+#define TITLE_LEN 160     /* a figure title is cut at TITLE_LEN - 1 bytes */
 
 enum { SEC_SEATS, SEC_OVERALL, SEC_SEATMAP, SEC_FRF, SEC_WEIGHT, SEC_COUNT };
 
@@ -80,8 +74,7 @@ typedef struct rep {
     const rq_rt_study *st;
     rq_report_options o;
     const rq_overall *ov;
-    fig *fig;
-    size_t nfig, capfig;
+    rq_figs figs;         /* ids "f<index>-" */
     char warn[MAX_WARN][256];
     size_t nwarn, nwarn_lost;
     int has_frf;
@@ -117,14 +110,6 @@ static void set_err(rep *R, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(R->err, R->errlen, fmt, ap);
     va_end(ap);
-}
-
-static char *dupstr(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *p = rq_malloc(n);
-    if (p) memcpy(p, s, n);
-    return p;
 }
 
 void rq_report_file_part(const char *name, char *out, size_t n)
@@ -409,27 +394,8 @@ static rq_status plant_modes(rep *R)
 
 static fig *fig_new(rep *R, const char *stem, const char *part, int section)
 {
-    if (R->nfig == R->capfig) {
-        size_t cap = R->capfig ? 2 * R->capfig : 16;
-        fig *f = rq_realloc(R->fig, cap * sizeof *f);
-        if (!f) return NULL;
-        R->fig = f;
-        R->capfig = cap;
-    }
-    fig *f = &R->fig[R->nfig];
-    memset(f, 0, sizeof *f);
-    char p[96];
-    rq_report_file_part(part ? part : "", p, sizeof p);
-    snprintf(f->file, sizeof f->file, "%s%s%s.svg", stem, part ? "-" : "", part ? p : "");
-    /* two names may sanitise alike ("a b", "a_b"): number the later one */
-    for (unsigned n = 2; n < 1000; n++) {
-        int clash = 0;
-        for (size_t i = 0; i < R->nfig; i++) clash |= !strcmp(R->fig[i].file, f->file);
-        if (!clash) break;
-        snprintf(f->file, sizeof f->file, "%s%s%s-%u.svg", stem, part ? "-" : "", part ? p : "", n);
-    }
-    f->section = section;
-    R->nfig++;
+    fig *f = rq_figs_new(&R->figs, stem, part);
+    if (f) f->section = section;
     return f;
 }
 
@@ -437,54 +403,10 @@ static fig *fig_new(rep *R, const char *stem, const char *part, int section)
  * is dropped and the status says why. */
 static rq_status fig_done(rep *R, fig *f, rq_svg *w, const char *caption)
 {
-    unsigned e = rq_svg_finish(w);
-    if (!e) {
-        f->svg = rq_svg_take(w, NULL);
-        f->caption = dupstr(caption);
-        if (f->svg && f->caption) return RQ_OK;
-        e = RQ_SVG_ERR_NOMEM;
-    }
-    rq_svg_free(w);
-    rq_free(f->svg);
-    rq_free(f->caption);
-    R->nfig--;
-    if (e & RQ_SVG_ERR_NOMEM) {
-        set_err(R, "out of memory");
-        return RQ_ERR_NOMEM;
-    }
-    set_err(R, "figure %s: %s", f->file,
-            e & RQ_SVG_ERR_NONFINITE ? "a value to draw is not finite" : "the drawing code nested elements wrongly");
-    return RQ_ERR_NUMERIC;
+    return rq_figs_done(&R->figs, f, w, caption, R->err, R->errlen);
 }
 
-/* Each figure's ids start with its own prefix: inlined together in one
- * page, no two share an id. */
-static void fig_writer(rep *R, const fig *f, rq_svg *w)
-{
-    char prefix[24];
-    snprintf(prefix, sizeof prefix, "f%zu-", (size_t)(f - R->fig));
-    rq_svg_init(w, prefix);
-}
-
-static void circle(rq_svg *w, double cx, double cy, double r, const char *fill, const char *stroke, double sw)
-{
-    rq_svg_open(w, "circle");
-    rq_svg_attr_num(w, "cx", cx);
-    rq_svg_attr_num(w, "cy", cy);
-    rq_svg_attr_num(w, "r", r);
-    rq_svg_attr(w, "fill", fill);
-    if (stroke) {
-        rq_svg_attr(w, "stroke", stroke);
-        rq_svg_attr_num(w, "stroke-width", sw);
-    }
-}
-
-static void tooltip(rq_svg *w, const char *text)
-{
-    rq_svg_open(w, "title");
-    rq_svg_text(w, text);
-    rq_svg_close(w);
-}
+static void fig_writer(const rep *R, const fig *f, rq_svg *w) { rq_figs_writer(&R->figs, f, w); }
 
 static void fig_title(rq_svg *w, double width, const char *title)
 {
@@ -537,7 +459,7 @@ static rq_status fig_weighting(rep *R)
     }
     fig *f = fig_new(R, "weighting", NULL, SEC_WEIGHT);
     if (!f) return RQ_ERR_NOMEM;
-    snprintf(f->title, sizeof f->title, "ISO 2631-1 frequency weightings used");
+    snprintf(f->title, TITLE_LEN, "ISO 2631-1 frequency weightings used");
     double fmin = INFINITY, fmax = 0;
     for (size_t h = 0; h < st->nh; h++) {
         fmin = fmin < st->h[h].f_hz ? fmin : st->h[h].f_hz;
@@ -590,7 +512,7 @@ static rq_status fig_weighting(rep *R)
     rq_svg_attr_num(&w, "height", p.h);
     rq_svg_attr(&w, "fill", "#000000");
     rq_svg_attr(&w, "fill-opacity", "0.06");
-    tooltip(&w, "typical helicopter N_b/rev range, 10-30 Hz (paper Fig. 1)");
+    rq_page_tooltip(&w, "typical helicopter N_b/rev range, 10-30 Hz (paper Fig. 1)");
     rq_svg_close(&w);
     rq_svg_label(&w, (bx0 + bx1) / 2, p.y + p.h - 8, "middle", 10, MUTED, 0, NULL, "typical N_b/rev");
     for (size_t j = 0; j < nu; j++)
@@ -604,14 +526,15 @@ static rq_status fig_weighting(rep *R)
             double fac, ph;
             rq_iso_weight_polar(u[j].w, 0, st->h[h].f_hz, &fac, &ph);
             if (!(fac > 0)) continue;
-            circle(&w, rq_plot_map(&p.sx, st->h[h].f_hz), rq_plot_map(&p.sy, fac), 4, rq_plot_color(j + 1), INK, 0.8);
+            rq_page_circle(&w, rq_plot_map(&p.sx, st->h[h].f_hz), rq_plot_map(&p.sy, fac), 4, rq_plot_color(j + 1),
+                           INK, 0.8);
             rq_svg_attr(&w, "class", "at-harmonic");
             rq_svg_attr(&w, "data-weighting", rq_iso_weighting_name(u[j].w));
             rq_svg_attr_val(&w, "data-f", st->h[h].f_hz);
             rq_svg_attr_val(&w, "data-value", fac);
             char tt[96];
             snprintf(tt, sizeof tt, "%s at %.4g Hz: %.4g", rq_iso_weighting_name(u[j].w), st->h[h].f_hz, fac);
-            tooltip(&w, tt);
+            rq_page_tooltip(&w, tt);
             rq_svg_close(&w);
         }
     }
@@ -664,7 +587,7 @@ static rq_status fig_frf(rep *R, size_t s, double *buf)
     const rq_report_frf *F = &R->frf;
     fig *f = fig_new(R, "frf", st->seat[s].name, SEC_FRF);
     if (!f) return RQ_ERR_NOMEM;
-    snprintf(f->title, sizeof f->title, "Seat %s: acceleration per unit load", st->seat[s].name);
+    snprintf(f->title, TITLE_LEN, "Seat %s: acceleration per unit load", st->seat[s].name);
     rq_svg w;
     fig_writer(R, f, &w);
     const double W = 760, PH = 130, GAP = 26, TOP = 74;
@@ -729,7 +652,7 @@ static rq_status fig_frf(rep *R, size_t s, double *buf)
             char mt[96];
             snprintf(mt, sizeof mt, "plant mode %.4g Hz, damping %.3g (baseline plant alone)", R->mode_f[k],
                      R->mode_z[k]);
-            tooltip(&w, mt);
+            rq_page_tooltip(&w, mt);
             rq_svg_close(&w);
         }
         rq_svg_close(&w);
@@ -753,14 +676,15 @@ static rq_status fig_frf(rep *R, size_t s, double *buf)
                 rq_svg_attr(&w, "fill", rq_plot_color(cs));
                 snprintf(tt, sizeof tt, "%s: resonance near %.4g Hz, %.3g (m/s\xC2\xB2)/N", st->conf[c].name,
                          F->f_hz[pk[q]], buf[pk[q]]);
-                tooltip(&w, tt);
+                rq_page_tooltip(&w, tt);
                 rq_svg_close(&w);
             }
             /* the value at the pattern's own harmonic, for checking against the run */
             double fh = st->h[F->pattern].f_hz;
             for (size_t k = 0; k < F->nf; k++) {
                 if (F->f_hz[k] != fh) continue;
-                circle(&w, rq_plot_map(&p.sx, fh), rq_plot_map(&p.sy, buf[k]), 3.2, "#ffffff", rq_plot_color(cs), 1.5);
+                rq_page_circle(&w, rq_plot_map(&p.sx, fh), rq_plot_map(&p.sy, buf[k]), 3.2, "#ffffff",
+                               rq_plot_color(cs), 1.5);
                 rq_svg_attr(&w, "class", "at-harmonic");
                 rq_svg_attr(&w, "data-conf", st->conf[c].name);
                 rq_svg_attr(&w, "data-axis", a == 0 ? "x" : a == 1 ? "y" : "z");
@@ -768,7 +692,7 @@ static rq_status fig_frf(rep *R, size_t s, double *buf)
                 rq_svg_attr_val(&w, "data-value", buf[k]);
                 snprintf(tt, sizeof tt, "%s at %.4g Hz: %.4g (m/s\xC2\xB2)/N, %.4g m/s\xC2\xB2 under the study's loads",
                          st->conf[c].name, fh, buf[k], buf[k] * F->load_norm);
-                tooltip(&w, tt);
+                rq_page_tooltip(&w, tt);
                 rq_svg_close(&w);
             }
         }
@@ -841,7 +765,7 @@ static void bar(rq_svg *w, const rq_plot_panel *p, double x, double bw, double v
     char tt[320];
     snprintf(tt, sizeof tt, "%s, %s: VDV_rel = %.4g%s%s", st->conf[c].name, st->seat[s].name, v,
              comfort ? "; " : "", comfort ? comfort : "");
-    tooltip(w, tt);
+    rq_page_tooltip(w, tt);
     rq_svg_close(w);
 }
 
@@ -871,7 +795,7 @@ static rq_status fig_vdv_rel(rep *R)
     if (!nser || !st->nseats) return RQ_OK;
     fig *f = fig_new(R, "vdv-rel", NULL, SEC_SEATS);
     if (!f) return RQ_ERR_NOMEM;
-    snprintf(f->title, sizeof f->title, "Relative vibration dose value per seat");
+    snprintf(f->title, TITLE_LEN, "Relative vibration dose value per seat");
     const double W = 760, PW = 610, PH = 250, TOP = 70;
     double room = seat_label_room(st, PW);
     const double H = TOP + PH + room + 40;
@@ -985,7 +909,7 @@ static rq_status fig_comfort(rep *R, size_t c)
     size_t b = st->baseline;
     fig *f = fig_new(R, "comfort", st->conf[c].name, SEC_SEATS);
     if (!f) return RQ_ERR_NOMEM;
-    snprintf(f->title, sizeof f->title, "%s against %s: VDV_rel and comfort per seat", st->conf[c].name,
+    snprintf(f->title, TITLE_LEN, "%s against %s: VDV_rel and comfort per seat", st->conf[c].name,
              st->conf[b].name);
     const double W = 760, PW = 500, TOP = 70, PH1 = 170, PH2 = 230;
     double room = seat_label_room(st, PW);
@@ -1040,14 +964,14 @@ static rq_status fig_comfort(rep *R, size_t c)
             size_t cc = k ? c : b;
             char cf[256], tt[400];
             comfort_join(sr, cf, sizeof cf);
-            circle(&w, cx, k ? yb : ya, 5, k ? col : "#ffffff", k ? INK : INK, k ? 0.8 : 1.6);
+            rq_page_circle(&w, cx, k ? yb : ya, 5, k ? col : "#ffffff", k ? INK : INK, k ? 0.8 : 1.6);
             rq_svg_attr(&w, "class", "a_v");
             rq_svg_attr(&w, "data-conf", st->conf[cc].name);
             rq_svg_attr(&w, "data-seat", st->seat[s].name);
             rq_svg_attr_val(&w, "data-value", sr->a_v);
             snprintf(tt, sizeof tt, "%s, %s: a_v = %.4g m/s\xC2\xB2 (%s)", st->conf[cc].name, st->seat[s].name,
                      sr->a_v, cf);
-            tooltip(&w, tt);
+            rq_page_tooltip(&w, tt);
             rq_svg_close(&w);
         }
     }
@@ -1085,7 +1009,7 @@ static rq_status fig_comfort(rep *R, size_t c)
             rq_svg_attr_num(&w, "rx", 3);
             rq_svg_attr(&w, "fill", cc);
             comfort_join(sr, cf, sizeof cf);
-            tooltip(&w, cf);
+            rq_page_tooltip(&w, cf);
             rq_svg_close(&w);
             if (lo == hi) snprintf(t, sizeof t, "%d", lo + 1);
             else snprintf(t, sizeof t, "%d\xE2\x80\x93%d", lo + 1, hi + 1);
@@ -1112,7 +1036,7 @@ static rq_status fig_overall(rep *R)
     if (!nov) return RQ_OK;
     fig *f = fig_new(R, "overall", NULL, SEC_OVERALL);
     if (!f) return RQ_ERR_NOMEM;
-    snprintf(f->title, sizeof f->title, "Performance index against the number of passengers");
+    snprintf(f->title, TITLE_LEN, "Performance index against the number of passengers");
     double lo = INFINITY, hi = 0;
     for (size_t k = 0; k < nov; k++)
         for (size_t np = 0; np <= nps; np++) {
@@ -1154,7 +1078,7 @@ static rq_status fig_overall(rep *R)
         rq_free(xs);
         rq_free(ys);
         rq_svg_free(&w);
-        R->nfig--;
+        R->figs.n--;
         return RQ_ERR_NOMEM;
     }
     for (size_t k = 0; k < nov; k++) {
@@ -1199,7 +1123,7 @@ static rq_status fig_overall(rep *R)
             for (int kind = 0; kind < 2; kind++) {
                 double v = kind ? row.pi_max : row.pi_min;
                 char tt[200];
-                circle(&w, rq_plot_map(&p.sx, (double)np), rq_plot_map(&p.sy, v), kind ? 3.6 : 3.2,
+                rq_page_circle(&w, rq_plot_map(&p.sx, (double)np), rq_plot_map(&p.sy, v), kind ? 3.6 : 3.2,
                        kind ? "#ffffff" : col, col, 1.4);
                 rq_svg_attr(&w, "class", "pi");
                 rq_svg_attr(&w, "data-conf", st->conf[c].name);
@@ -1209,7 +1133,7 @@ static rq_status fig_overall(rep *R)
                 snprintf(tt, sizeof tt, "%s, n_p = %zu: PI %s = %.4g m/s\xC2\xB2 (%.0f distributions%s)",
                          st->conf[c].name, np, kind ? "max" : "min", v, row.total,
                          row.exhaustive ? "" : ", searched");
-                tooltip(&w, tt);
+                rq_page_tooltip(&w, tt);
                 rq_svg_close(&w);
             }
         }
@@ -1396,7 +1320,7 @@ static void cabin_draw(rq_svg *w, const rep *R, const cabin *cb, const cabin_fit
         else
             snprintf(tt, sizeof tt, "%s (%s)%s", st->seat[s].name, st->seat[s].crew ? "crew" : "passenger",
                      d ? ": empty" : "");
-        tooltip(w, tt);
+        rq_page_tooltip(w, tt);
         rq_svg_close(w);
         if (names == 1) rq_svg_label(w, px, py + g / 2 + 10, "middle", 9, INK, 0, NULL, st->seat[s].name);
         if (names == 2) {
@@ -1452,7 +1376,7 @@ static rq_status fig_seatmap(rep *R, const cabin *cb, size_t k)
     size_t c = rq_overall_config(R->ov, k);
     fig *f = fig_new(R, "seatmap", st->conf[c].name, SEC_SEATMAP);
     if (!f) return RQ_ERR_NOMEM;
-    snprintf(f->title, sizeof f->title, "%s: most and least comfortable seating", st->conf[c].name);
+    snprintf(f->title, TITLE_LEN, "%s: most and least comfortable seating", st->conf[c].name);
     const double W = 760, CW = 300, CH = 104, X0 = 40, TOP = 40, KEYW = 2 * CW + 10;
     /* the key: as tall as needed for the seats and their names (up to 260
      * px), else numbered seats and a list of the names */
@@ -1552,41 +1476,6 @@ static rq_status fig_seatmap(rep *R, const cabin *cb, size_t k)
 
 /* ---- HTML ----------------------------------------------------------------------- */
 
-static const char css[] =
-    "body{font-family:DejaVu Sans,Liberation Sans,Arial,Helvetica,sans-serif;margin:0;background:#f3f3f3;"
-    "color:#1b1b1b;line-height:1.4}"
-    "main{max-width:1040px;margin:0 auto;padding:20px 36px 40px;background:#ffffff}"
-    "h1{font-size:24px;margin:6px 0 2px}h2{font-size:19px;margin:34px 0 10px;padding-bottom:4px;"
-    "border-bottom:2px solid #0072B2}h3{font-size:15px;margin:20px 0 6px}"
-    "p.meta{color:#4a4a4a;font-size:13px;margin:2px 0}"
-    "table{border-collapse:collapse;font-size:12.5px;margin:8px 0 14px}"
-    "th,td{border:1px solid #d2d2d2;padding:3px 8px;text-align:left;vertical-align:top}"
-    "th{background:#eaf1f7}tbody tr:nth-child(even) td{background:#f8f8f8}"
-    "td.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}"
-    "td.better{color:#006b4e}td.worse{color:#a63a00;font-weight:bold}"
-    "figure{margin:14px 0 26px}figure svg{width:100%;max-width:900px;height:auto;border:1px solid #e4e4e4}"
-    "figcaption{font-size:12.5px;color:#333333;margin-top:4px;max-width:760px}"
-    "figcaption code,td code{font-size:11.5px}"
-    "ul.warn li{color:#7a4100}nav ol{font-size:13px;columns:2;margin:6px 0}"
-    "span.sw{display:inline-block;width:10px;height:10px;border:1px solid #555555;margin-right:5px}"
-    "p.note{font-size:13px;color:#4a4a4a}"
-    "@media print{body{background:#ffffff}main{padding:0}figure{break-inside:avoid}}";
-
-const char *rq_report_css(void) { return css; }
-
-static void h_open(rq_svg *w, const char *tag, const char *cls)
-{
-    rq_svg_open(w, tag);
-    if (cls) rq_svg_attr(w, "class", cls);
-}
-
-static void h_text(rq_svg *w, const char *tag, const char *cls, const char *text)
-{
-    h_open(w, tag, cls);
-    rq_svg_text(w, text);
-    rq_svg_close(w);
-}
-
 static void h_fmt(rq_svg *w, const char *tag, const char *cls, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 static void h_fmt(rq_svg *w, const char *tag, const char *cls, const char *fmt, ...)
 {
@@ -1595,42 +1484,19 @@ static void h_fmt(rq_svg *w, const char *tag, const char *cls, const char *fmt, 
     va_start(ap, fmt);
     vsnprintf(b, sizeof b, fmt, ap);
     va_end(ap);
-    h_text(w, tag, cls, b);
+    rq_page_text(w, tag, cls, b);
 }
 
 static void h_num(rq_svg *w, double v, int digits)
 {
     char b[40];
     fmt_g(b, sizeof b, v, digits);
-    h_text(w, "td", "n", b);
+    rq_page_text(w, "td", "n", b);
 }
 
 static const char *const sec_id[SEC_COUNT] = {"seats", "overall", "seatmaps", "frf", "weighting"};
 static const char *const sec_title[SEC_COUNT] = {"Per-seat comparison", "Overall rating", "Seat maps",
                                                  "Frequency responses", "Weighting curves"};
-
-static void html_figures(rq_svg *w, const rep *R, int section)
-{
-    for (size_t i = 0; i < R->nfig; i++) {
-        const fig *f = &R->fig[i];
-        if (f->section != section) continue;
-        rq_svg_open(w, "figure");
-        char id[160];
-        snprintf(id, sizeof id, "fig-%s", f->file);
-        id[strlen(id) - 4] = '\0'; /* ".svg" */
-        rq_svg_attr(w, "id", id);
-        rq_svg_embed(w, f->svg);
-        h_open(w, "figcaption", NULL);
-        rq_svg_text(w, f->caption);
-        rq_svg_text(w, " File: ");
-        h_open(w, "code", NULL);
-        rq_svg_text(w, "plots/");
-        rq_svg_text(w, f->file);
-        rq_svg_close(w);
-        rq_svg_close(w);
-        rq_svg_close(w);
-    }
-}
 
 static const char *form_name(const rq_plant *pl)
 {
@@ -1641,21 +1507,21 @@ static void html_summary(rq_svg *w, const rep *R)
 {
     const rq_rt_study *st = R->st;
     const rq_results *r = R->r;
-    h_text(w, "h2", NULL, "Summary");
+    rq_page_text(w, "h2", NULL, "Summary");
     rq_svg_open(w, "section");
     rq_svg_attr(w, "id", "summary");
-    h_open(w, "table", NULL);
-    h_open(w, "thead", NULL);
-    h_open(w, "tr", NULL);
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
     const char *hd[] = {"configuration", "devices", "PI (m/s\xC2\xB2)", "PI / baseline", "VDV_rel min",
                         "VDV_rel max",   "seats better / worse", "smallest rcond (at Hz)"};
-    for (size_t i = 0; i < sizeof hd / sizeof *hd; i++) h_text(w, "th", NULL, hd[i]);
+    for (size_t i = 0; i < sizeof hd / sizeof *hd; i++) rq_page_text(w, "th", NULL, hd[i]);
     rq_svg_close(w);
     rq_svg_close(w);
-    h_open(w, "tbody", NULL);
+    rq_page_open(w, "tbody", NULL);
     for (size_t c = 0; c < st->nconf; c++) {
-        h_open(w, "tr", NULL);
-        h_open(w, "td", NULL);
+        rq_page_open(w, "tr", NULL);
+        rq_page_open(w, "td", NULL);
         rq_svg_open(w, "span");
         rq_svg_attr(w, "class", "sw");
         rq_svg_attr_fmt(w, "style", "background:%s", rq_plot_color(conf_style(st, c)));
@@ -1668,7 +1534,7 @@ static void html_summary(rq_svg *w, const rep *R)
         dev[0] = '\0';
         for (size_t d = 0; d < st->conf[c].ndev && off < sizeof dev; d++)
             off += (size_t)snprintf(dev + off, sizeof dev - off, "%s%s", d ? ", " : "", st->conf[c].dev[d].name);
-        h_text(w, "td", NULL, st->conf[c].ndev ? dev : "none");
+        rq_page_text(w, "td", NULL, st->conf[c].ndev ? dev : "none");
         h_num(w, r->pi[c], 4);
         h_num(w, r->pi[st->baseline] > 0 ? r->pi[c] / r->pi[st->baseline] : 0, 4);
         double lo = INFINITY, hi = 0;
@@ -1700,12 +1566,12 @@ static void html_summary(rq_svg *w, const rep *R)
 static void html_seat_table(rq_svg *w, const rep *R)
 {
     const rq_rt_study *st = R->st;
-    h_text(w, "h3", NULL, "Ratings per seat");
-    h_open(w, "table", NULL);
-    h_open(w, "thead", NULL);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "seat");
-    h_text(w, "th", NULL, "role");
+    rq_page_text(w, "h3", NULL, "Ratings per seat");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "seat");
+    rq_page_text(w, "th", NULL, "role");
     for (size_t c = 0; c < st->nconf; c++) {
         rq_svg_open(w, "th");
         rq_svg_attr(w, "colspan", c == st->baseline ? "2" : "3");
@@ -1713,21 +1579,21 @@ static void html_seat_table(rq_svg *w, const rep *R)
         rq_svg_close(w);
     }
     rq_svg_close(w);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "");
-    h_text(w, "th", NULL, "");
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "");
+    rq_page_text(w, "th", NULL, "");
     for (size_t c = 0; c < st->nconf; c++) {
-        h_text(w, "th", NULL, "a_v (m/s\xC2\xB2)");
-        if (c != st->baseline) h_text(w, "th", NULL, "VDV_rel");
-        h_text(w, "th", NULL, "comfort (ISO 2631-1 C.2.3)");
+        rq_page_text(w, "th", NULL, "a_v (m/s\xC2\xB2)");
+        if (c != st->baseline) rq_page_text(w, "th", NULL, "VDV_rel");
+        rq_page_text(w, "th", NULL, "comfort (ISO 2631-1 C.2.3)");
     }
     rq_svg_close(w);
     rq_svg_close(w);
-    h_open(w, "tbody", NULL);
+    rq_page_open(w, "tbody", NULL);
     for (size_t s = 0; s < st->nseats; s++) {
-        h_open(w, "tr", NULL);
-        h_text(w, "td", NULL, st->seat[s].name);
-        h_text(w, "td", NULL,
+        rq_page_open(w, "tr", NULL);
+        rq_page_text(w, "td", NULL, st->seat[s].name);
+        rq_page_text(w, "td", NULL,
                st->seat[s].crew ? "crew" : R->r->conf[0].seat[s].occupied ? "passenger" : "passenger (empty)");
         for (size_t c = 0; c < st->nconf; c++) {
             const rq_seat_result *sr = &R->r->conf[c].seat[s];
@@ -1735,11 +1601,12 @@ static void html_seat_table(rq_svg *w, const rep *R)
             if (c != st->baseline) {
                 char b[32];
                 fmt_g(b, sizeof b, sr->vdv_rel, 3);
-                h_text(w, "td", sr->vdv_rel < 1 - 1e-9 ? "n better" : sr->vdv_rel > 1 + 1e-9 ? "n worse" : "n", b);
+                rq_page_text(w, "td", sr->vdv_rel < 1 - 1e-9 ? "n better" : sr->vdv_rel > 1 + 1e-9 ? "n worse" : "n",
+                             b);
             }
             char cf[256];
             comfort_join(sr, cf, sizeof cf);
-            h_text(w, "td", NULL, cf);
+            rq_page_text(w, "td", NULL, cf);
         }
         rq_svg_close(w);
     }
@@ -1751,12 +1618,12 @@ static void html_overall_table(rq_svg *w, const rep *R)
 {
     const rq_rt_study *st = R->st;
     size_t nov = rq_overall_config_count(R->ov), nps = rq_overall_passenger_count(R->ov);
-    h_text(w, "h3", NULL, "PI per number of passengers");
-    h_open(w, "table", NULL);
-    h_open(w, "thead", NULL);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "n_p");
-    h_text(w, "th", NULL, "distributions");
+    rq_page_text(w, "h3", NULL, "PI per number of passengers");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "n_p");
+    rq_page_text(w, "th", NULL, "distributions");
     for (size_t k = 0; k < nov; k++) {
         rq_svg_open(w, "th");
         rq_svg_attr(w, "colspan", "2");
@@ -1764,18 +1631,18 @@ static void html_overall_table(rq_svg *w, const rep *R)
         rq_svg_close(w);
     }
     rq_svg_close(w);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "");
-    h_text(w, "th", NULL, "");
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "");
+    rq_page_text(w, "th", NULL, "");
     for (size_t k = 0; k < nov; k++) {
-        h_text(w, "th", NULL, "PI min (m/s\xC2\xB2)");
-        h_text(w, "th", NULL, "PI max (m/s\xC2\xB2)");
+        rq_page_text(w, "th", NULL, "PI min (m/s\xC2\xB2)");
+        rq_page_text(w, "th", NULL, "PI max (m/s\xC2\xB2)");
     }
     rq_svg_close(w);
     rq_svg_close(w);
-    h_open(w, "tbody", NULL);
+    rq_page_open(w, "tbody", NULL);
     for (size_t np = 0; np <= nps; np++) {
-        h_open(w, "tr", NULL);
+        rq_page_open(w, "tr", NULL);
         h_fmt(w, "td", "n", "%zu", np);
         rq_overall_row row;
         rq_overall_get_row(R->ov, 0, np, &row);
@@ -1796,15 +1663,15 @@ static void html_ports(rq_svg *w, const rep *R)
 {
     const rq_rt_study *st = R->st;
     const rq_plant *pl = st->plant;
-    h_text(w, "h3", NULL, "Plant channels used");
-    h_open(w, "table", NULL);
-    h_open(w, "thead", NULL);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "channel");
-    h_text(w, "th", NULL, "used by");
+    rq_page_text(w, "h3", NULL, "Plant channels used");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "channel");
+    rq_page_text(w, "th", NULL, "used by");
     rq_svg_close(w);
     rq_svg_close(w);
-    h_open(w, "tbody", NULL);
+    rq_page_open(w, "tbody", NULL);
     size_t nused = 0;
     for (size_t ch = 0; ch < pl->m; ch++) {
         char who[768];
@@ -1833,11 +1700,11 @@ static void html_ports(rq_svg *w, const rep *R)
 #undef ADD
         if (!off) continue;
         nused++;
-        h_open(w, "tr", NULL);
-        h_open(w, "td", NULL);
-        h_text(w, "code", NULL, pl->in_name[ch]);
+        rq_page_open(w, "tr", NULL);
+        rq_page_open(w, "td", NULL);
+        rq_page_text(w, "code", NULL, pl->in_name[ch]);
         rq_svg_close(w);
-        h_text(w, "td", NULL, who);
+        rq_page_text(w, "td", NULL, who);
         rq_svg_close(w);
     }
     rq_svg_close(w);
@@ -1862,18 +1729,18 @@ static void html_model(rq_svg *w, rep *R)
     const rq_rt_study *st = R->st;
     const rq_results *r = R->r;
     const rq_plant *pl = st->plant;
-    h_text(w, "h2", NULL, "Model summary");
+    rq_page_text(w, "h2", NULL, "Model summary");
     rq_svg_open(w, "section");
     rq_svg_attr(w, "id", "model");
-    h_open(w, "table", NULL);
-    h_open(w, "tbody", NULL);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "plant");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "tbody", NULL);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "plant");
     h_fmt(w, "td", NULL, "%s: %s, %zu %s, %zu inputs, %zu outputs", pl->name, form_name(pl), pl->n,
           pl->form == RQ_PLANT_SS ? "states" : pl->form == RQ_PLANT_MCK ? "DOFs" : "modes", pl->m, pl->p);
     rq_svg_close(w);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "harmonics");
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "harmonics");
     char hb[512];
     size_t off = 0;
     hb[0] = '\0';
@@ -1883,16 +1750,16 @@ static void html_model(rq_svg *w, rep *R)
             off += (size_t)snprintf(hb + off, sizeof hb - off, " %s %.4g N at %.3g\xC2\xB0", pl->in_name[st->h[h].in[i]],
                                     cabs(st->h[h].amp[i]), carg(st->h[h].amp[i]) * 180 / M_PI);
     }
-    h_text(w, "td", NULL, hb);
+    rq_page_text(w, "td", NULL, hb);
     rq_svg_close(w);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "seats");
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "seats");
     size_t ncrew = 0;
     for (size_t s = 0; s < st->nseats; s++) ncrew += st->seat[s].crew != 0;
     h_fmt(w, "td", NULL, "%zu (%zu crew, %zu passenger seats)", st->nseats, ncrew, st->nseats - ncrew);
     rq_svg_close(w);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "rating");
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "rating");
     h_fmt(w, "td", NULL, "ISO 2631-1 %s, %s, at the %s; exposure %.6g s; %s solution", rq_iso_purpose_name(st->rating.purpose),
           rq_iso_posture_name(st->rating.posture), rq_iso_location_name(st->rating.location), st->rating.exposure_s,
           r->monolithic ? "monolithic" : "interface");
@@ -1901,15 +1768,15 @@ static void html_model(rq_svg *w, rep *R)
     rq_svg_close(w);
     html_ports(w, R);
 
-    h_text(w, "h3", NULL, "Devices and their tuning frequencies");
-    h_open(w, "table", NULL);
-    h_open(w, "thead", NULL);
-    h_open(w, "tr", NULL);
+    rq_page_text(w, "h3", NULL, "Devices and their tuning frequencies");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
     const char *hd[] = {"configuration", "device", "network", "ports", "modes with the ports held (tuning)"};
-    for (size_t i = 0; i < 5; i++) h_text(w, "th", NULL, hd[i]);
+    for (size_t i = 0; i < 5; i++) rq_page_text(w, "th", NULL, hd[i]);
     rq_svg_close(w);
     rq_svg_close(w);
-    h_open(w, "tbody", NULL);
+    rq_page_open(w, "tbody", NULL);
     size_t ndev = 0;
     for (size_t c = 0; c < st->nconf; c++)
         for (size_t d = 0; d < st->conf[c].ndev; d++) {
@@ -1921,17 +1788,17 @@ static void html_model(rq_svg *w, rep *R)
                 off += (size_t)snprintf(ports + off, sizeof ports - off, "%s%s \xE2\x86\x92 %s", k ? ", " : "",
                                         rq_network_port_label(a->net, k), pl->in_name[a->chan[k]]);
             modes_text(a->net, modes, sizeof modes);
-            h_open(w, "tr", NULL);
-            h_text(w, "td", NULL, st->conf[c].name);
-            h_text(w, "td", NULL, a->name);
-            h_text(w, "td", NULL, rq_network_name(a->net));
-            h_text(w, "td", NULL, ports);
-            h_text(w, "td", NULL, modes);
+            rq_page_open(w, "tr", NULL);
+            rq_page_text(w, "td", NULL, st->conf[c].name);
+            rq_page_text(w, "td", NULL, a->name);
+            rq_page_text(w, "td", NULL, rq_network_name(a->net));
+            rq_page_text(w, "td", NULL, ports);
+            rq_page_text(w, "td", NULL, modes);
             rq_svg_close(w);
             ndev++;
         }
     if (!ndev) {
-        h_open(w, "tr", NULL);
+        rq_page_open(w, "tr", NULL);
         rq_svg_open(w, "td");
         rq_svg_attr(w, "colspan", "5");
         rq_svg_text(w, "no devices in any configuration");
@@ -1941,17 +1808,17 @@ static void html_model(rq_svg *w, rep *R)
     rq_svg_close(w);
     rq_svg_close(w);
 
-    h_text(w, "h3", NULL, "Seat networks");
-    h_open(w, "table", NULL);
-    h_open(w, "thead", NULL);
-    h_open(w, "tr", NULL);
-    h_text(w, "th", NULL, "network");
-    h_text(w, "th", NULL, "state");
-    h_text(w, "th", NULL, "seats");
-    h_text(w, "th", NULL, "modes with the floor held");
+    rq_page_text(w, "h3", NULL, "Seat networks");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "network");
+    rq_page_text(w, "th", NULL, "state");
+    rq_page_text(w, "th", NULL, "seats");
+    rq_page_text(w, "th", NULL, "modes with the floor held");
     rq_svg_close(w);
     rq_svg_close(w);
-    h_open(w, "tbody", NULL);
+    rq_page_open(w, "tbody", NULL);
     for (size_t s = 0; s < st->nseats; s++)
         for (int occ = 0; occ < 2; occ++) {
             const rq_network *net = occ ? st->seat[s].occupied.at.net : st->seat[s].empty.at.net;
@@ -1972,17 +1839,17 @@ static void html_model(rq_svg *w, rep *R)
                     off += (size_t)snprintf(seats + off, sizeof seats - off, "%s%s", off ? ", " : "", st->seat[t].name);
             }
             modes_text(net, modes, sizeof modes);
-            h_open(w, "tr", NULL);
-            h_text(w, "td", NULL, rq_network_name(net));
-            h_text(w, "td", NULL, occ ? "occupied" : "empty");
-            h_text(w, "td", NULL, seats);
-            h_text(w, "td", NULL, modes);
+            rq_page_open(w, "tr", NULL);
+            rq_page_text(w, "td", NULL, rq_network_name(net));
+            rq_page_text(w, "td", NULL, occ ? "occupied" : "empty");
+            rq_page_text(w, "td", NULL, seats);
+            rq_page_text(w, "td", NULL, modes);
             rq_svg_close(w);
         }
     rq_svg_close(w);
     rq_svg_close(w);
 
-    h_text(w, "h3", NULL, "Plant modes near the evaluation frequencies");
+    rq_page_text(w, "h3", NULL, "Plant modes near the evaluation frequencies");
     /* every mode within a factor 1.25 of a harmonic; those within 5 % (the
      * run's pole report, results.json) are flagged */
     size_t nnear = 0;
@@ -1995,28 +1862,28 @@ static void html_model(rq_svg *w, rep *R)
         }
         if (!(R->mode_f[k] <= 1.25 * st->h[hn].f_hz && R->mode_f[k] >= st->h[hn].f_hz / 1.25)) continue;
         if (!nnear++) {
-            h_open(w, "table", NULL);
-            h_open(w, "thead", NULL);
-            h_open(w, "tr", NULL);
+            rq_page_open(w, "table", NULL);
+            rq_page_open(w, "thead", NULL);
+            rq_page_open(w, "tr", NULL);
             const char *ph[] = {"frequency (Hz)", "damping ratio", "nearest harmonic (Hz)", "distance", "within 5 %"};
-            for (size_t i = 0; i < 5; i++) h_text(w, "th", NULL, ph[i]);
+            for (size_t i = 0; i < 5; i++) rq_page_text(w, "th", NULL, ph[i]);
             rq_svg_close(w);
             rq_svg_close(w);
-            h_open(w, "tbody", NULL);
+            rq_page_open(w, "tbody", NULL);
         }
-        h_open(w, "tr", NULL);
+        rq_page_open(w, "tr", NULL);
         h_num(w, R->mode_f[k], 5);
         h_num(w, R->mode_z[k], 3);
         h_num(w, st->h[hn].f_hz, 6);
         h_fmt(w, "td", "n", "%+.1f %%", 100 * (R->mode_f[k] - st->h[hn].f_hz) / st->h[hn].f_hz);
-        h_text(w, "td", dd <= 0.05 ? "worse" : NULL, dd <= 0.05 ? "yes" : "");
+        rq_page_text(w, "td", dd <= 0.05 ? "worse" : NULL, dd <= 0.05 ? "yes" : "");
         rq_svg_close(w);
     }
     if (nnear) {
         rq_svg_close(w);
         rq_svg_close(w);
     } else {
-        h_text(w, "p", "note", "No mode of the plant within a factor 1.25 of a harmonic.");
+        rq_page_text(w, "p", "note", "No mode of the plant within a factor 1.25 of a harmonic.");
     }
     size_t n5 = 0;
     for (size_t k = 0; k < r->npoles; k++) n5 += (r->poles[k].flags & RQ_POLE_NEAR) != 0;
@@ -2029,14 +1896,14 @@ static void html_model(rq_svg *w, rep *R)
           "expected on a free airframe: reported, not refused).",
           r->nunstable, r->nmarginal);
 
-    h_text(w, "h3", NULL, "Warnings");
+    rq_page_text(w, "h3", NULL, "Warnings");
     if (R->nwarn) {
-        h_open(w, "ul", "warn");
-        for (size_t i = 0; i < R->nwarn; i++) h_text(w, "li", NULL, R->warn[i]);
+        rq_page_open(w, "ul", "warn");
+        for (size_t i = 0; i < R->nwarn; i++) rq_page_text(w, "li", NULL, R->warn[i]);
         if (R->nwarn_lost) h_fmt(w, "li", NULL, "... and %zu more", R->nwarn_lost);
         rq_svg_close(w);
     } else {
-        h_text(w, "p", "note", "None.");
+        rq_page_text(w, "p", "note", "None.");
     }
     rq_svg_close(w);
 }
@@ -2071,31 +1938,9 @@ static rq_status build_html(rep *R, char **out)
     const rq_rt_study *st = R->st;
     const rq_results *r = R->r;
     rq_svg w;
-    rq_svg_init(&w, NULL);
-    rq_svg_set_html(&w, 1);
-    rq_svg_raw(&w, "<!DOCTYPE html>\n");
-    rq_svg_open(&w, "html");
-    rq_svg_attr(&w, "xmlns", "http://www.w3.org/1999/xhtml");
-    rq_svg_attr(&w, "lang", "en");
-    rq_svg_open(&w, "head");
-    rq_svg_open(&w, "meta");
-    rq_svg_attr(&w, "charset", "utf-8");
-    rq_svg_close(&w);
-    rq_svg_open(&w, "meta");
-    rq_svg_attr(&w, "name", "viewport");
-    rq_svg_attr(&w, "content", "width=device-width, initial-scale=1");
-    rq_svg_close(&w);
-    rq_svg_open(&w, "meta");
-    rq_svg_attr(&w, "name", "generator");
-    rq_svg_attr_fmt(&w, "content", "rideq %s", rq_version());
-    rq_svg_close(&w);
-    h_fmt(&w, "title", NULL, "rideq report: %s", st->name);
-    h_open(&w, "style", NULL);
-    rq_svg_raw(&w, css);
-    rq_svg_close(&w);
-    rq_svg_close(&w); /* head */
-    rq_svg_open(&w, "body");
-    rq_svg_open(&w, "main");
+    char title[1024];
+    snprintf(title, sizeof title, "rideq report: %s", st->name);
+    rq_page_begin(&w, title);
     h_fmt(&w, "h1", NULL, "Ride quality: %s", st->name);
     char hz[256];
     size_t off = 0;
@@ -2118,12 +1963,12 @@ static rq_status build_html(rep *R, char **out)
         h_fmt(&w, "p", "meta", "parameters overridden for this run: %s", ov);
     }
     rq_svg_open(&w, "nav");
-    h_open(&w, "ol", NULL);
+    rq_page_open(&w, "ol", NULL);
     const char *ids[] = {"summary", "seats", "overall", "seatmaps", "frf", "weighting", "model"};
     const char *names[] = {"Summary", "Per-seat comparison (Fig. 6)", "Overall rating (Fig. 7)", "Seat maps (Fig. 8)",
                            "Frequency responses", "Weighting curves (Fig. 1)", "Model summary and warnings"};
     for (size_t i = 0; i < 7; i++) {
-        h_open(&w, "li", NULL);
+        rq_page_open(&w, "li", NULL);
         rq_svg_open(&w, "a");
         rq_svg_attr_fmt(&w, "href", "#%s", ids[i]);
         rq_svg_text(&w, names[i]);
@@ -2134,26 +1979,25 @@ static rq_status build_html(rep *R, char **out)
     rq_svg_close(&w);
     html_summary(&w, R);
     for (int sec = 0; sec < SEC_COUNT; sec++) {
-        h_text(&w, "h2", NULL, sec_title[sec]);
+        rq_page_text(&w, "h2", NULL, sec_title[sec]);
         rq_svg_open(&w, "section");
         rq_svg_attr(&w, "id", sec_id[sec]);
-        html_figures(&w, R, sec);
+        rq_page_figures(&w, &R->figs, sec);
         if (sec == SEC_SEATS) html_seat_table(&w, R);
         if ((sec == SEC_OVERALL || sec == SEC_SEATMAP) && !R->ov)
-            h_text(&w, "p", "note",
+            rq_page_text(&w, "p", "note",
                    "The overall rating over the seating distributions (paper \xC2\xA7" "4.2) is not part of this run, "
                    "so there is no figure here.");
         if (sec == SEC_OVERALL && R->ov) html_overall_table(&w, R);
         if (sec == SEC_SEATMAP && R->ov && R->nps < 2)
-            h_text(&w, "p", "note", "Fewer than two passenger seats: every passenger count has one distribution.");
+            rq_page_text(&w, "p", "note",
+                         "Fewer than two passenger seats: every passenger count has one distribution.");
         if (sec == SEC_FRF && !R->has_frf)
-            h_text(&w, "p", "note", "The frequency responses could not be computed; see the warnings.");
+            rq_page_text(&w, "p", "note", "The frequency responses could not be computed; see the warnings.");
         rq_svg_close(&w);
     }
     html_model(&w, R);
-    rq_svg_close(&w); /* main */
-    rq_svg_close(&w); /* body */
-    rq_svg_close(&w); /* html */
+    rq_page_end(&w);
     unsigned e = rq_svg_finish(&w);
     if (e) {
         rq_svg_free(&w);
@@ -2168,41 +2012,11 @@ static rq_status build_html(rep *R, char **out)
     return *out ? RQ_OK : RQ_ERR_NOMEM;
 }
 
-/* ---- files ----------------------------------------------------------------------- */
-
-static rq_status write_file(rep *R, const char *dir, const char *sub, const char *name, const char *text)
-{
-    size_t n = strlen(dir) + strlen(sub) + strlen(name) + 4;
-    char *path = rq_malloc(n);
-    if (!path) {
-        set_err(R, "out of memory");
-        return RQ_ERR_NOMEM;
-    }
-    snprintf(path, n, "%s/%s%s%s", dir, sub, *sub ? "/" : "", name);
-    rq_atomic a;
-    FILE *f = rq_atomic_open(&a, path);
-    int ok = f != NULL;
-    if (ok) {
-        size_t len = strlen(text);
-        ok = fwrite(text, 1, len, f) == len;
-        if (!ok) rq_atomic_abort(&a);
-        else ok = rq_atomic_commit(&a) == 0;
-    }
-    if (!ok) {
-        int e = errno;
-        set_err(R, "cannot write '%s': %s", path, strerror(e));
-        rq_free(path);
-        errno = e;
-        return e == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
-    }
-    rq_free(path);
-    return RQ_OK;
-}
-
 rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const char *dir, char *err, size_t errlen)
 {
     rep R;
     memset(&R, 0, sizeof R);
+    R.figs.id_prefix = 'f';
     R.r = r;
     R.st = r->st;
     if (o) R.o = *o;
@@ -2256,22 +2070,7 @@ rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const
     if ((rc = fig_weighting(&R)) != RQ_OK) goto fail;
     if ((rc = build_html(&R, &html)) != RQ_OK) goto fail;
 
-    size_t n = strlen(dir) + 8;
-    char *plots = rq_malloc(n);
-    if (!plots) goto nomem;
-    snprintf(plots, n, "%s/plots", dir);
-    if (rq_mkdir_p(plots) != 0) {
-        int e = errno;
-        set_err(&R, "cannot create '%s': %s", plots, strerror(e));
-        rq_free(plots);
-        errno = e;
-        rc = e == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
-        goto fail;
-    }
-    rq_free(plots);
-    for (size_t i = 0; i < R.nfig; i++)
-        if ((rc = write_file(&R, dir, "plots", R.fig[i].file, R.fig[i].svg)) != RQ_OK) goto fail;
-    rc = write_file(&R, dir, "", "report.html", html);
+    if ((rc = rq_figs_write(&R.figs, dir, html, err, errlen)) != RQ_OK) goto fail;
     goto done;
 nomem:
     rc = RQ_ERR_NOMEM;
@@ -2281,11 +2080,7 @@ fail:
 done:
     rq_free(html);
     rq_free(buf);
-    for (size_t i = 0; i < R.nfig; i++) {
-        rq_free(R.fig[i].svg);
-        rq_free(R.fig[i].caption);
-    }
-    rq_free(R.fig);
+    rq_figs_free(&R.figs);
     rq_report_frf_free(&R.frf);
     dists_free(&R);
     rq_free(R.mode_f);

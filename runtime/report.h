@@ -53,10 +53,6 @@ rq_status rq_report_frf_compute(const rq_results *r, size_t npoints, double from
                                 rq_report_frf *out, char *err, size_t errlen);
 void rq_report_frf_free(rq_report_frf *f);
 
-/* The style sheet of report.html, for the other pages drawn the same way
- * (runtime/sweep_report.c). */
-const char *rq_report_css(void);
-
 /* File-name form of a seat or configuration name: [A-Za-z0-9._+-] kept,
  * anything else '_', never starting with '.'; at most n - 1 bytes. */
 void rq_report_file_part(const char *name, char *out, size_t n);

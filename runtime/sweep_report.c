@@ -26,15 +26,14 @@
  * in data-* attributes and a <title> tooltip, so tests/cli/sweep_report.sh
  * reads the numbers back.
  */
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "atomic.h"
 #include "mem.h"
+#include "page.h"
 #include "plot.h"
 #include "report.h"
 #include "svg.h"
@@ -48,12 +47,7 @@
 #define MAX_ROWS_TABLE 1000 /* rows of the points table */
 #define MAX_LINES 8         /* lines of a rows-COL figure (rows chosen evenly) */
 
-typedef struct sfig {
-    char file[128];
-    char title[200];
-    char *caption;
-    char *svg;
-} sfig;
+typedef rq_fig sfig; /* runtime/page.h */
 
 typedef struct srep {
     const rq_batch *b;
@@ -69,8 +63,7 @@ typedef struct srep {
     double fopt;
     const char *stop;
     int evals;
-    sfig *fig;
-    size_t nfig, capfig;
+    rq_figs figs;           /* ids "s<index>-" */
     int nomem;
     char *err;
     size_t errlen;
@@ -88,79 +81,15 @@ static void set_err(srep *R, const char *fmt, ...)
 
 /* ---- figures: bookkeeping ------------------------------------------------- */
 
-static sfig *fig_new(srep *R, const char *stem, const char *part)
-{
-    if (R->nfig == R->capfig) {
-        size_t cap = R->capfig ? 2 * R->capfig : 16;
-        sfig *f = rq_realloc(R->fig, cap * sizeof *f);
-        if (!f) return NULL;
-        R->fig = f;
-        R->capfig = cap;
-    }
-    sfig *f = &R->fig[R->nfig];
-    memset(f, 0, sizeof *f);
-    char p[96];
-    rq_report_file_part(part ? part : "", p, sizeof p);
-    snprintf(f->file, sizeof f->file, "%s%s%s.svg", stem, part ? "-" : "", part ? p : "");
-    for (unsigned n = 2; n < 1000; n++) { /* "a:b" and "a_b" sanitise alike */
-        int clash = 0;
-        for (size_t i = 0; i < R->nfig; i++) clash |= !strcmp(R->fig[i].file, f->file);
-        if (!clash) break;
-        snprintf(f->file, sizeof f->file, "%s%s%s-%u.svg", stem, part ? "-" : "", part ? p : "", n);
-    }
-    R->nfig++;
-    return f;
-}
+static sfig *fig_new(srep *R, const char *stem, const char *part) { return rq_figs_new(&R->figs, stem, part); }
 
-static void fig_writer(srep *R, const sfig *f, rq_svg *w)
-{
-    char prefix[24];
-    snprintf(prefix, sizeof prefix, "s%zu-", (size_t)(f - R->fig));
-    rq_svg_init(w, prefix);
-}
+static void fig_writer(const srep *R, const sfig *f, rq_svg *w) { rq_figs_writer(&R->figs, f, w); }
 
 /* Keep the finished document; a figure that failed is dropped and the
  * status says why. */
 static rq_status fig_done(srep *R, sfig *f, rq_svg *w, const char *caption)
 {
-    unsigned e = rq_svg_finish(w);
-    if (!e) {
-        f->svg = rq_svg_take(w, NULL);
-        f->caption = rq_strdup(caption);
-        if (f->svg && f->caption) return RQ_OK;
-        e = RQ_SVG_ERR_NOMEM;
-    }
-    rq_svg_free(w);
-    rq_free(f->svg);
-    rq_free(f->caption);
-    R->nfig--;
-    if (e & RQ_SVG_ERR_NOMEM) {
-        set_err(R, "out of memory");
-        return RQ_ERR_NOMEM;
-    }
-    set_err(R, "figure %s: %s", f->file,
-            e & RQ_SVG_ERR_NONFINITE ? "a value to draw is not finite" : "the drawing code nested elements wrongly");
-    return RQ_ERR_NUMERIC;
-}
-
-static void tooltip(rq_svg *w, const char *text)
-{
-    rq_svg_open(w, "title");
-    rq_svg_text(w, text);
-    rq_svg_close(w);
-}
-
-static void circle(rq_svg *w, double cx, double cy, double r, const char *fill, const char *stroke, double sw)
-{
-    rq_svg_open(w, "circle");
-    rq_svg_attr_num(w, "cx", cx);
-    rq_svg_attr_num(w, "cy", cy);
-    rq_svg_attr_num(w, "r", r);
-    rq_svg_attr(w, "fill", fill);
-    if (stroke) {
-        rq_svg_attr(w, "stroke", stroke);
-        rq_svg_attr_num(w, "stroke-width", sw);
-    }
+    return rq_figs_done(&R->figs, f, w, caption, R->err, R->errlen);
 }
 
 static void fig_title(rq_svg *w, const char *title)
@@ -331,7 +260,7 @@ static rq_status fig_heat(srep *R, size_t k)
             }
             rq_svg_attr(&w, "stroke", "#ffffff");
             rq_svg_attr_num(&w, "stroke-width", 0.5);
-            tooltip(&w, tip);
+            rq_page_tooltip(&w, tip);
             rq_svg_close(&w);
             if (show_num) {
                 char t[32];
@@ -383,7 +312,7 @@ static rq_status fig_heat(srep *R, size_t k)
         rq_svg_attr_val(&w, "data-value", lo);
         rq_svg_attr_val(&w, "data-x", param(R, amin, 1));
         rq_svg_attr_val(&w, "data-y", param(R, amin, 0));
-        tooltip(&w, t2);
+        rq_page_tooltip(&w, t2);
                 for (int pass = 0; pass < 2; pass++) { /* a black frame inside a white one: seen on any colour */
             double in = pass ? 3.2 : 1.4;
             rq_svg_open(&w, "rect");
@@ -433,14 +362,15 @@ static void markers(rq_svg *w, const srep *R, const rq_plot_panel *p, size_t n, 
         if (!isfinite(y[j])) continue;
         char tip[512];
         point_text(R, idx[j], (long)k, tip, sizeof tip);
-        circle(w, rq_plot_map(&p->sx, x[j]), rq_plot_map(&p->sy, y[j]), 3.2, filled ? color : "#ffffff", color, 1.4);
+        rq_page_circle(w, rq_plot_map(&p->sx, x[j]), rq_plot_map(&p->sy, y[j]), 3.2, filled ? color : "#ffffff",
+                       color, 1.4);
         rq_svg_attr(w, "class", "point");
         rq_svg_attr_fmt(w, "data-point", "%zu", idx[j]);
         rq_svg_attr(w, "data-column", R->b->col[k].name);
         if (extra_name) rq_svg_attr(w, extra_name, extra_val);
         rq_svg_attr_val(w, "data-x", x[j]);
         rq_svg_attr_val(w, "data-value", y[j]);
-        tooltip(w, tip);
+        rq_page_tooltip(w, tip);
         rq_svg_close(w);
     }
 }
@@ -457,8 +387,8 @@ static void min_marker(rq_svg *w, const srep *R, const rq_plot_panel *p, size_t 
     rq_svg_attr_fmt(w, "data-point", "%zu", i);
     rq_svg_attr_val(w, "data-x", x);
     rq_svg_attr_val(w, "data-value", v);
-    tooltip(w, t2);
-    circle(w, rq_plot_map(&p->sx, x), rq_plot_map(&p->sy, v), 7, "none", INK, 1.6);
+    rq_page_tooltip(w, t2);
+    rq_page_circle(w, rq_plot_map(&p->sx, x), rq_plot_map(&p->sy, v), 7, "none", INK, 1.6);
     rq_svg_close(w);
     rq_svg_close(w);
 }
@@ -614,7 +544,7 @@ static rq_status fig_scatter(srep *R, size_t k)
         char col[8], tip[512];
         point_text(R, i, (long)k, tip, sizeof tip);
         if (isfinite(v)) rq_plot_viridis(cscale_t(&cs, v), col);
-        circle(&w, rq_plot_map(&p.sx, param(R, i, 0)), rq_plot_map(&p.sy, param(R, i, 1)), 4.5,
+        rq_page_circle(&w, rq_plot_map(&p.sx, param(R, i, 0)), rq_plot_map(&p.sy, param(R, i, 1)), 4.5,
                isfinite(v) ? col : "#ffffff", isfinite(v) ? INK : MUTED, 0.6);
         rq_svg_attr(&w, "class", "point");
         rq_svg_attr_fmt(&w, "data-point", "%zu", i);
@@ -622,7 +552,7 @@ static rq_status fig_scatter(srep *R, size_t k)
         rq_svg_attr_val(&w, "data-y", param(R, i, 1));
         if (isfinite(v)) rq_svg_attr_val(&w, "data-value", v);
         else rq_svg_attr(&w, "data-status", R->have[i] ? "error" : "missing");
-        tooltip(&w, tip);
+        rq_page_tooltip(&w, tip);
         rq_svg_close(&w);
     }
     if (amin != (size_t)-1) {
@@ -633,8 +563,9 @@ static rq_status fig_scatter(srep *R, size_t k)
         rq_svg_attr(&w, "class", "minimum");
         rq_svg_attr_fmt(&w, "data-point", "%zu", amin);
         rq_svg_attr_val(&w, "data-value", lo);
-        tooltip(&w, t2);
-        circle(&w, rq_plot_map(&p.sx, param(R, amin, 0)), rq_plot_map(&p.sy, param(R, amin, 1)), 9, "none", INK, 1.8);
+        rq_page_tooltip(&w, t2);
+        rq_page_circle(&w, rq_plot_map(&p.sx, param(R, amin, 0)), rq_plot_map(&p.sy, param(R, amin, 1)), 9, "none",
+                       INK, 1.8);
         rq_svg_close(&w);
         rq_svg_close(&w);
     }
@@ -728,7 +659,7 @@ static rq_status fig_pop_av(srep *R, double *v)
                 snprintf(tip, sizeof tip, "%s, seat %s: p%g of a_v = %.6g m/s\xC2\xB2 (%zu samples)", b->conf_name[c],
                          b->seat_name[s], b->pct[q], x, n);
                 double py = rq_plot_map(&p.sy, x);
-                if (q == mid) circle(&w, px, py, 3.4, color, INK, 0.6);
+                if (q == mid) rq_page_circle(&w, px, py, 3.4, color, INK, 0.6);
                 else {
                     rq_svg_open(&w, "rect");
                     rq_svg_attr_num(&w, "x", px - 4);
@@ -741,7 +672,7 @@ static rq_status fig_pop_av(srep *R, double *v)
                 rq_svg_attr_fmt(&w, "data-pct", "%g", b->pct[q]);
                 rq_svg_attr_val(&w, "data-value", x);
                 rq_svg_attr_val(&w, "data-py", py);
-                tooltip(&w, tip);
+                rq_page_tooltip(&w, tip);
                 rq_svg_close(&w);
             }
             rq_svg_close(&w);
@@ -823,7 +754,7 @@ static rq_status fig_pop_pi(srep *R, double *v)
             rq_svg_attr_val(&w, "data-lo", a);
             rq_svg_attr_val(&w, "data-hi", e);
             rq_svg_attr_fmt(&w, "data-count", "%zu", cnt[j]);
-            tooltip(&w, tip);
+            rq_page_tooltip(&w, tip);
             rq_svg_close(&w);
         }
         for (size_t q = 0; q < b->npct && n; q++) {
@@ -834,7 +765,7 @@ static rq_status fig_pop_pi(srep *R, double *v)
             rq_svg_attr(&w, "class", "pct");
             rq_svg_attr_fmt(&w, "data-pct", "%g", b->pct[q]);
             rq_svg_attr_val(&w, "data-value", x);
-            tooltip(&w, tip);
+            rq_page_tooltip(&w, tip);
             rq_svg_line(&w, px, p.y, px, p.y + p.h, INK, 1.2, "4 3");
             char lab[32];
             snprintf(lab, sizeof lab, "p%g", b->pct[q]);
@@ -904,12 +835,13 @@ static rq_status fig_history(srep *R, double *xs, double *ys)
         for (size_t k = 0; k < b->nvar && off < sizeof tip; k++)
             off += (size_t)snprintf(tip + off, sizeof tip - off, "%s %s = %.6g", k ? "," : "", b->var[k].path,
                                     R->hx[i * b->nvar + k]);
-        circle(&w, rq_plot_map(&p.sx, (double)(i + 1)), rq_plot_map(&p.sy, fv), 3, "#ffffff", rq_plot_color(0), 1.2);
+        rq_page_circle(&w, rq_plot_map(&p.sx, (double)(i + 1)), rq_plot_map(&p.sy, fv), 3, "#ffffff",
+                       rq_plot_color(0), 1.2);
         rq_svg_attr(&w, "class", "evaluation");
         rq_svg_attr_fmt(&w, "data-eval", "%zu", i + 1);
         rq_svg_attr_val(&w, "data-value", fv);
         rq_svg_attr_val(&w, "data-best", run);
-        tooltip(&w, tip);
+        rq_page_tooltip(&w, tip);
         rq_svg_close(&w);
     }
     if (best != (size_t)-1) {
@@ -919,8 +851,9 @@ static rq_status fig_history(srep *R, double *xs, double *ys)
         rq_svg_attr(&w, "class", "optimum");
         rq_svg_attr_fmt(&w, "data-eval", "%zu", best + 1);
         rq_svg_attr_val(&w, "data-value", R->hf[best]);
-        tooltip(&w, tip);
-        circle(&w, rq_plot_map(&p.sx, (double)(best + 1)), rq_plot_map(&p.sy, R->hf[best]), 7, "none", INK, 1.8);
+        rq_page_tooltip(&w, tip);
+        rq_page_circle(&w, rq_plot_map(&p.sx, (double)(best + 1)), rq_plot_map(&p.sy, R->hf[best]), 7, "none", INK,
+                       1.8);
         rq_svg_close(&w);
         rq_svg_close(&w);
     }
@@ -974,11 +907,11 @@ static rq_status fig_variables(srep *R, double *xs, double *ys)
         for (size_t i = 0; i < n; i++) {
             char tip[160];
             snprintf(tip, sizeof tip, "evaluation %zu: %s = %.6g", i + 1, b->var[k].path, ys[i]);
-            circle(&w, rq_plot_map(&p.sx, xs[i]), rq_plot_map(&p.sy, ys[i]), 2.4, rq_plot_color(1), NULL, 0);
+            rq_page_circle(&w, rq_plot_map(&p.sx, xs[i]), rq_plot_map(&p.sy, ys[i]), 2.4, rq_plot_color(1), NULL, 0);
             rq_svg_attr(&w, "class", "variable");
             rq_svg_attr_fmt(&w, "data-eval", "%zu", i + 1);
             rq_svg_attr_val(&w, "data-value", ys[i]);
-            tooltip(&w, tip);
+            rq_page_tooltip(&w, tip);
             rq_svg_close(&w);
         }
         if (R->xopt) {
@@ -993,19 +926,6 @@ static rq_status fig_variables(srep *R, double *xs, double *ys)
 
 /* ---- HTML ---------------------------------------------------------------------------- */
 
-static void h_open(rq_svg *w, const char *tag, const char *cls)
-{
-    rq_svg_open(w, tag);
-    if (cls) rq_svg_attr(w, "class", cls);
-}
-
-static void h_text(rq_svg *w, const char *tag, const char *cls, const char *text)
-{
-    h_open(w, tag, cls);
-    rq_svg_text(w, text);
-    rq_svg_close(w);
-}
-
 static void h_fmt(rq_svg *w, const char *tag, const char *cls, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 static void h_fmt(rq_svg *w, const char *tag, const char *cls, const char *fmt, ...)
 {
@@ -1014,7 +934,7 @@ static void h_fmt(rq_svg *w, const char *tag, const char *cls, const char *fmt, 
     va_start(ap, fmt);
     vsnprintf(b, sizeof b, fmt, ap);
     va_end(ap);
-    h_text(w, tag, cls, b);
+    rq_page_text(w, tag, cls, b);
 }
 
 static void h_num(rq_svg *w, double v)
@@ -1022,29 +942,7 @@ static void h_num(rq_svg *w, double v)
     char b[40];
     if (isfinite(v)) snprintf(b, sizeof b, "%.6g", v == 0 ? 0.0 : v);
     else b[0] = '\0';
-    h_text(w, "td", "n", b);
-}
-
-static void html_figures(rq_svg *w, const srep *R)
-{
-    for (size_t i = 0; i < R->nfig; i++) {
-        const sfig *f = &R->fig[i];
-        rq_svg_open(w, "figure");
-        char id[160];
-        snprintf(id, sizeof id, "fig-%s", f->file);
-        id[strlen(id) - 4] = '\0';
-        rq_svg_attr(w, "id", id);
-        rq_svg_embed(w, f->svg);
-        h_open(w, "figcaption", NULL);
-        rq_svg_text(w, f->caption);
-        rq_svg_text(w, " File: ");
-        h_open(w, "code", NULL);
-        rq_svg_text(w, "plots/");
-        rq_svg_text(w, f->file);
-        rq_svg_close(w);
-        rq_svg_close(w);
-        rq_svg_close(w);
-    }
+    rq_page_text(w, "td", "n", b);
 }
 
 /* The points: parameters (not for a population: those are hundreds of
@@ -1060,10 +958,10 @@ static void html_points(rq_svg *w, const srep *R, const size_t *amin)
     rq_svg_attr(w, "class", "points");
     rq_svg_open(w, "thead");
     rq_svg_open(w, "tr");
-    h_text(w, "th", NULL, pop ? "sample" : "point");
-    for (size_t p = 0; !pop && p < b->nparams; p++) h_text(w, "th", NULL, b->param[p].path);
-    h_text(w, "th", NULL, "status");
-    for (size_t k = 0; k < b->ncols; k++) h_text(w, "th", NULL, b->col[k].name);
+    rq_page_text(w, "th", NULL, pop ? "sample" : "point");
+    for (size_t p = 0; !pop && p < b->nparams; p++) rq_page_text(w, "th", NULL, b->param[p].path);
+    rq_page_text(w, "th", NULL, "status");
+    for (size_t k = 0; k < b->ncols; k++) rq_page_text(w, "th", NULL, b->col[k].name);
     rq_svg_close(w);
     rq_svg_close(w);
     rq_svg_open(w, "tbody");
@@ -1072,13 +970,13 @@ static void html_points(rq_svg *w, const srep *R, const size_t *amin)
         rq_svg_attr_fmt(w, "data-point", "%zu", i);
         h_fmt(w, "td", "n", "%zu", i);
         for (size_t p = 0; !pop && p < b->nparams; p++) h_num(w, param(R, i, p));
-        h_text(w, "td", NULL, !R->have[i] ? "missing" : R->rec[i].ok ? "ok" : "error");
+        rq_page_text(w, "td", NULL, !R->have[i] ? "missing" : R->rec[i].ok ? "ok" : "error");
         for (size_t k = 0; k < b->ncols; k++) {
             double v = value(R, i, k);
             char t[40];
             if (isfinite(v)) snprintf(t, sizeof t, "%.6g", v == 0 ? 0.0 : v);
             else t[0] = '\0';
-            h_text(w, "td", amin[k] == i ? "n better" : "n", t);
+            rq_page_text(w, "td", amin[k] == i ? "n better" : "n", t);
         }
         rq_svg_close(w);
     }
@@ -1087,7 +985,7 @@ static void html_points(rq_svg *w, const srep *R, const size_t *amin)
     size_t shown = 0;
     for (size_t i = 0; i < R->np && shown < 50; i++) {
         if (!R->have[i] || R->rec[i].ok) continue;
-        if (!shown) h_text(w, "h3", NULL, "Failed points");
+        if (!shown) rq_page_text(w, "h3", NULL, "Failed points");
         h_fmt(w, "p", "note", "point %zu: %s", i, R->rec[i].message ? R->rec[i].message : "");
         shown++;
     }
@@ -1100,9 +998,9 @@ static void html_history(rq_svg *w, const srep *R)
     rq_svg_attr(w, "class", "points");
     rq_svg_open(w, "thead");
     rq_svg_open(w, "tr");
-    h_text(w, "th", NULL, "evaluation");
-    for (size_t k = 0; k < b->nvar; k++) h_text(w, "th", NULL, b->var[k].path);
-    h_text(w, "th", NULL, b->objective.name);
+    rq_page_text(w, "th", NULL, "evaluation");
+    for (size_t k = 0; k < b->nvar; k++) rq_page_text(w, "th", NULL, b->var[k].path);
+    rq_page_text(w, "th", NULL, b->objective.name);
     rq_svg_close(w);
     rq_svg_close(w);
     rq_svg_open(w, "tbody");
@@ -1117,7 +1015,7 @@ static void html_history(rq_svg *w, const srep *R)
         char t[40];
         if (isfinite(R->hf[i])) snprintf(t, sizeof t, "%.9g", R->hf[i]);
         else snprintf(t, sizeof t, "failed");
-        h_text(w, "td", i == best ? "n better" : "n", t);
+        rq_page_text(w, "td", i == best ? "n better" : "n", t);
         rq_svg_close(w);
     }
     rq_svg_close(w);
@@ -1140,31 +1038,9 @@ static rq_status build_html(srep *R, const size_t *amin, char **out)
     const rq_batch *b = R->b;
     int opt = R->hf != NULL;
     rq_svg w;
-    rq_svg_init(&w, NULL);
-    rq_svg_set_html(&w, 1);
-    rq_svg_raw(&w, "<!DOCTYPE html>\n");
-    rq_svg_open(&w, "html");
-    rq_svg_attr(&w, "xmlns", "http://www.w3.org/1999/xhtml");
-    rq_svg_attr(&w, "lang", "en");
-    rq_svg_open(&w, "head");
-    rq_svg_open(&w, "meta");
-    rq_svg_attr(&w, "charset", "utf-8");
-    rq_svg_close(&w);
-    rq_svg_open(&w, "meta");
-    rq_svg_attr(&w, "name", "viewport");
-    rq_svg_attr(&w, "content", "width=device-width, initial-scale=1");
-    rq_svg_close(&w);
-    rq_svg_open(&w, "meta");
-    rq_svg_attr(&w, "name", "generator");
-    rq_svg_attr_fmt(&w, "content", "rideq %s", rq_version());
-    rq_svg_close(&w);
-    h_fmt(&w, "title", NULL, "rideq %s report: %s", opt ? "tuning" : "sweep", b->study_name);
-    h_open(&w, "style", NULL);
-    rq_svg_raw(&w, rq_report_css());
-    rq_svg_close(&w);
-    rq_svg_close(&w);
-    rq_svg_open(&w, "body");
-    rq_svg_open(&w, "main");
+    char title[1200];
+    snprintf(title, sizeof title, "rideq %s report: %s", opt ? "tuning" : "sweep", b->study_name);
+    rq_page_begin(&w, title);
     h_fmt(&w, "h1", NULL, "%s: %s", kind_title(b), b->study_name);
     if (opt) {
         char vars[600];
@@ -1192,21 +1068,19 @@ static rq_status build_html(srep *R, const size_t *amin, char **out)
                   "merge the shards (rideq merge) or run the sweep again for the whole picture.",
                   R->present, R->np);
     }
-    h_text(&w, "h2", NULL, "Figures");
+    rq_page_text(&w, "h2", NULL, "Figures");
     rq_svg_open(&w, "section");
     rq_svg_attr(&w, "id", "figures");
-    html_figures(&w, R);
-    if (!R->nfig) h_text(&w, "p", "note", "Nothing to draw: no point has a value.");
+    rq_page_figures(&w, &R->figs, 0);
+    if (!R->figs.n) rq_page_text(&w, "p", "note", "Nothing to draw: no point has a value.");
     rq_svg_close(&w);
-    h_text(&w, "h2", NULL, opt ? "Evaluations" : "Points");
+    rq_page_text(&w, "h2", NULL, opt ? "Evaluations" : "Points");
     rq_svg_open(&w, "section");
     rq_svg_attr(&w, "id", "points");
     if (opt) html_history(&w, R);
     else html_points(&w, R, amin);
     rq_svg_close(&w);
-    rq_svg_close(&w);
-    rq_svg_close(&w);
-    rq_svg_close(&w);
+    rq_page_end(&w);
     unsigned e = rq_svg_finish(&w);
     if (e) {
         rq_svg_free(&w);
@@ -1219,70 +1093,19 @@ static rq_status build_html(srep *R, const size_t *amin, char **out)
 
 /* ---- files ------------------------------------------------------------------------- */
 
-static rq_status write_file(srep *R, const char *dir, const char *sub, const char *name, const char *text)
-{
-    size_t n = strlen(dir) + strlen(sub) + strlen(name) + 4;
-    char *path = rq_malloc(n);
-    if (!path) {
-        set_err(R, "out of memory");
-        return RQ_ERR_NOMEM;
-    }
-    snprintf(path, n, "%s/%s%s%s", dir, sub, *sub ? "/" : "", name);
-    rq_atomic a;
-    FILE *f = rq_atomic_open(&a, path);
-    int ok = f != NULL;
-    if (ok) {
-        size_t len = strlen(text);
-        ok = fwrite(text, 1, len, f) == len;
-        if (!ok) rq_atomic_abort(&a);
-        else ok = rq_atomic_commit(&a) == 0;
-    }
-    if (!ok) {
-        int e = errno;
-        set_err(R, "cannot write '%s': %s", path, strerror(e));
-        rq_free(path);
-        errno = e;
-        return e == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
-    }
-    rq_free(path);
-    return RQ_OK;
-}
-
 static rq_status write_all(srep *R, const char *dir, const size_t *amin)
 {
     char *html = NULL;
     rq_status rc = build_html(R, amin, &html);
     if (rc != RQ_OK) return rc;
-    size_t n = strlen(dir) + 8;
-    char *plots = rq_malloc(n);
-    if (!plots) {
-        rq_free(html);
-        set_err(R, "out of memory");
-        return RQ_ERR_NOMEM;
-    }
-    snprintf(plots, n, "%s/plots", dir);
-    if (rq_mkdir_p(plots) != 0) {
-        int e = errno;
-        set_err(R, "cannot create '%s': %s", plots, strerror(e));
-        rq_free(plots);
-        rq_free(html);
-        errno = e;
-        return e == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
-    }
-    rq_free(plots);
-    for (size_t i = 0; i < R->nfig && rc == RQ_OK; i++) rc = write_file(R, dir, "plots", R->fig[i].file, R->fig[i].svg);
-    if (rc == RQ_OK) rc = write_file(R, dir, "", "report.html", html);
+    rc = rq_figs_write(&R->figs, dir, html, R->err, R->errlen);
     rq_free(html);
     return rc;
 }
 
 static void srep_free(srep *R)
 {
-    for (size_t i = 0; i < R->nfig; i++) {
-        rq_free(R->fig[i].svg);
-        rq_free(R->fig[i].caption);
-    }
-    rq_free(R->fig);
+    rq_figs_free(&R->figs);
     rq_free(R->val);
 }
 
@@ -1298,6 +1121,7 @@ rq_status rq_sweep_report_write(const rq_batch *b, const rq_pt_record *rec, cons
 {
     srep R;
     memset(&R, 0, sizeof R);
+    R.figs.id_prefix = 's';
     R.b = b;
     R.rec = rec;
     R.have = have;
@@ -1380,6 +1204,7 @@ rq_status rq_optimize_report_write(const rq_batch *b, size_t nhist, const double
 {
     srep R;
     memset(&R, 0, sizeof R);
+    R.figs.id_prefix = 's';
     R.b = b;
     R.nhist = nhist;
     R.hx = hx;
