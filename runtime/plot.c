@@ -448,3 +448,26 @@ double rq_plot_legend(rq_svg *w, double x, double y, size_t n, const rq_plot_leg
     rq_svg_close(w);
     return height;
 }
+
+void rq_plot_colour_bar_begin(rq_svg *w, double lo, double hi, int logscale, double x, double y, double h)
+{
+    enum { N = 64 };
+    rq_svg_open(w, "g");
+    rq_svg_attr(w, "class", "colour-bar");
+    rq_svg_attr_val(w, "data-lo", lo);
+    rq_svg_attr_val(w, "data-hi", hi);
+    rq_svg_attr(w, "data-log", logscale ? "1" : "0");
+    for (int i = 0; i < N; i++) {
+        char col[8];
+        rq_plot_viridis((i + 0.5) / N, col);
+        rq_svg_rect(w, x, y + h - h * (i + 1) / N, 16, h / N + 0.6, col, NULL);
+    }
+    rq_svg_open(w, "rect");
+    rq_svg_attr_num(w, "x", x);
+    rq_svg_attr_num(w, "y", y);
+    rq_svg_attr_num(w, "width", 16);
+    rq_svg_attr_num(w, "height", h);
+    rq_svg_attr(w, "fill", "none");
+    rq_svg_attr(w, "stroke", INK);
+    rq_svg_close(w);
+}

@@ -111,6 +111,12 @@ double rq_plot_legend(rq_svg *w, double x, double y, size_t n, const rq_plot_leg
  * role="img") with <title> and <desc>; rq_svg_finish closes it. */
 void rq_plot_svg_begin(rq_svg *w, double width, double height, const char *title, const char *desc);
 
+/* A vertical viridis colour bar, 16 px wide, from (x, y) down h px (lo at
+ * the bottom): opens <g class="colour-bar" data-lo data-hi data-log>, draws
+ * 64 steps and the frame, and leaves the group open for the caller's
+ * ticks and label (rq_svg_close ends it). */
+void rq_plot_colour_bar_begin(rq_svg *w, double lo, double hi, int logscale, double x, double y, double h);
+
 /* Estimated width in px of text at font size size (DejaVu Sans averages). */
 double rq_plot_text_width(const char *text, double size);
 

@@ -1333,26 +1333,7 @@ static void cabin_draw(rq_svg *w, const rep *R, const cabin *cb, const cabin_fit
 
 static void colour_bar(rq_svg *w, const cabin *cb, double x, double y, double h)
 {
-    enum { N = 64 };
-    rq_svg_open(w, "g");
-    rq_svg_attr(w, "class", "colour-bar");
-    rq_svg_attr_val(w, "data-lo", cb->lo);
-    rq_svg_attr_val(w, "data-hi", cb->hi);
-    rq_svg_attr(w, "data-log", cb->log ? "1" : "0");
-    for (int i = 0; i < N; i++) {
-        char col[8];
-        rq_plot_viridis((i + 0.5) / N, col);
-        double y1 = y + h - h * (i + 1) / N;
-        rq_svg_rect(w, x, y1, 16, h / N + 0.6, col, NULL);
-    }
-    rq_svg_open(w, "rect");
-    rq_svg_attr_num(w, "x", x);
-    rq_svg_attr_num(w, "y", y);
-    rq_svg_attr_num(w, "width", 16);
-    rq_svg_attr_num(w, "height", h);
-    rq_svg_attr(w, "fill", "none");
-    rq_svg_attr(w, "stroke", INK);
-    rq_svg_close(w);
+    rq_plot_colour_bar_begin(w, cb->lo, cb->hi, cb->log, x, y, h);
     rq_plot_scale s = {cb->lo, cb->hi, y + h, y, cb->log};
     rq_plot_tick t[RQ_PLOT_MAX_TICKS];
     size_t n = rq_plot_ticks(&s, 5, t, RQ_PLOT_MAX_TICKS);

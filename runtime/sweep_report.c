@@ -149,25 +149,7 @@ static double cscale_t(const cscale *c, double v)
 
 static void colour_bar(rq_svg *w, const cscale *c, double x, double y, double h, const char *label)
 {
-    enum { N = 64 };
-    rq_svg_open(w, "g");
-    rq_svg_attr(w, "class", "colour-bar");
-    rq_svg_attr_val(w, "data-lo", c->lo);
-    rq_svg_attr_val(w, "data-hi", c->hi);
-    rq_svg_attr(w, "data-log", c->log ? "1" : "0");
-    for (int i = 0; i < N; i++) {
-        char col[8];
-        rq_plot_viridis((i + 0.5) / N, col);
-        rq_svg_rect(w, x, y + h - h * (i + 1) / N, 16, h / N + 0.6, col, NULL);
-    }
-    rq_svg_open(w, "rect");
-    rq_svg_attr_num(w, "x", x);
-    rq_svg_attr_num(w, "y", y);
-    rq_svg_attr_num(w, "width", 16);
-    rq_svg_attr_num(w, "height", h);
-    rq_svg_attr(w, "fill", "none");
-    rq_svg_attr(w, "stroke", INK);
-    rq_svg_close(w);
+    rq_plot_colour_bar_begin(w, c->lo, c->hi, c->log, x, y, h);
     if (c->hi > c->lo) {
         rq_plot_scale s = {c->lo, c->hi, y + h, y, c->log};
         rq_plot_tick t[RQ_PLOT_MAX_TICKS];
