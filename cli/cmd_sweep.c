@@ -76,6 +76,26 @@ static int parse_common(int argc, char **argv, int i, const char *use, const cha
     return -2;
 }
 
+/* Load the batch study, its diagnostics printed; NULL with *code the exit
+ * status (1 when no session could be made, else the diagnostics' or 2). */
+static rq_batch *load_batch(const char *study, int *code)
+{
+    rq_session *s = rq_session_new();
+    rq_batch *b = NULL;
+    if (!s) {
+        *code = 1;
+        return NULL;
+    }
+    rq_status st = rq_batch_load(s, study, &b);
+    int rc = rq_cli_finish(s);
+    rq_session_free(s);
+    if (st != RQ_OK) {
+        *code = rc ? rc : 2;
+        return NULL;
+    }
+    return b;
+}
+
 int rq_cmd_sweep(int argc, char **argv)
 {
     const char *study = NULL, *out = NULL;
@@ -107,13 +127,9 @@ int rq_cmd_sweep(int argc, char **argv)
         study = argv[i];
     }
     if (!study) return rq_cli_usage_error(usage, "no study given");
-    rq_session *s = rq_session_new();
-    rq_batch *b = NULL;
-    if (!s) return 1;
-    rq_status st = rq_batch_load(s, study, &b);
-    int rc = rq_cli_finish(s);
-    rq_session_free(s);
-    if (st != RQ_OK) return rc ? rc : 2;
+    int rc;
+    rq_batch *b = load_batch(study, &rc);
+    if (!b) return rc;
     if (!rq_batch_has_sweep(b)) {
         fprintf(stderr, "rideq sweep: %s has no sweep: or population: section (optimize: runs with 'rideq optimize')\n",
                 study);
@@ -131,7 +147,7 @@ int rq_cmd_sweep(int argc, char **argv)
     if (!quiet && isatty(2)) o.progress = progress;
     rq_batch_report rep;
     char err[1024];
-    st = rq_sweep_run(b, dir, &o, &rep, err, sizeof err);
+    rq_status st = rq_sweep_run(b, dir, &o, &rep, err, sizeof err);
     if (st != RQ_OK) {
         fprintf(stderr, "rideq sweep: %s\n", err);
         rc = st == RQ_ERR_INPUT ? 2 : 1;
@@ -177,13 +193,9 @@ int rq_cmd_optimize(int argc, char **argv)
         study = argv[i];
     }
     if (!study) return rq_cli_usage_error(ousage, "no study given");
-    rq_session *s = rq_session_new();
-    rq_batch *b = NULL;
-    if (!s) return 1;
-    rq_status st = rq_batch_load(s, study, &b);
-    int rc = rq_cli_finish(s);
-    rq_session_free(s);
-    if (st != RQ_OK) return rc ? rc : 2;
+    int rc;
+    rq_batch *b = load_batch(study, &rc);
+    if (!b) return rc;
     if (!rq_batch_has_optimize(b)) {
         fprintf(stderr, "rideq optimize: %s has no optimize: section\n", study);
         rq_batch_free(b);
@@ -197,7 +209,7 @@ int rq_cmd_optimize(int argc, char **argv)
     o.no_report = no_report;
     rq_optimize_report rep;
     char err[1024];
-    st = rq_optimize_run(b, dir, &o, &rep, err, sizeof err);
+    rq_status st = rq_optimize_run(b, dir, &o, &rep, err, sizeof err);
     if (st != RQ_OK) {
         fprintf(stderr, "rideq optimize: %s\n", err);
         rc = st == RQ_ERR_INPUT ? 2 : 1;
