@@ -109,6 +109,17 @@ static int parse_count(const char *opt, const char *v, double max, unsigned long
 
 /* ---- the command ------------------------------------------------------------ */
 
+/* The default output directory: `results` next to the study file (malloc'd;
+ * NULL when out of memory). */
+static char *default_outdir(const char *file)
+{
+    const char *slash = strrchr(file, '/');
+    size_t n = slash ? (size_t)(slash - file) : 0;
+    char *d = malloc(n + 16);
+    if (d) snprintf(d, n + 16, "%.*s%sresults", (int)n, file, n ? "/" : "");
+    return d;
+}
+
 /* Some configurations could not be evaluated (a numerical failure): say
  * which and why, and keep the others in DIR/results.partial.json without
  * touching the results of an earlier good run. */
@@ -123,14 +134,8 @@ static void partial_result(rq_results *r, const rq_study *st, const char *file, 
         nfail++;
     }
     rq_results_set_overrides(r, nset, (const char *const *)set_path, set_value);
-    char *dflt = NULL;
-    if (!outdir) {
-        const char *slash = strrchr(file, '/');
-        size_t n = slash ? (size_t)(slash - file) : 0;
-        dflt = malloc(n + 16);
-        if (dflt) snprintf(dflt, n + 16, "%.*s%sresults", (int)n, file, n ? "/" : "");
-        outdir = dflt;
-    }
+    char *dflt = outdir ? NULL : default_outdir(file);
+    if (!outdir) outdir = dflt;
     if (outdir && rq_results_write_partial(r, outdir) == RQ_OK)
         fprintf(stderr, "rideq: %zu of %zu configurations evaluated: partial results in %s/results.partial.json "
                         "(no results.json, seats.csv or report written)\n",
@@ -348,13 +353,7 @@ int rq_cmd_run(int argc, char **argv)
     }
     if (ov) rq_results_set_overall(r, ov);
     rq_results_set_overrides(r, (size_t)nset, (const char *const *)set_path, set_value);
-    if (!outdir) {
-        const char *slash = strrchr(file, '/');
-        size_t n = slash ? (size_t)(slash - file) : 0;
-        dflt = malloc(n + 16);
-        if (dflt) snprintf(dflt, n + 16, "%.*s%sresults", (int)n, file, n ? "/" : "");
-        outdir = dflt;
-    }
+    if (!outdir) outdir = dflt = default_outdir(file);
     if (json) rq_results_print_json(r, stdout);
     else rq_results_print_table(r, stdout);
     if (outdir) {

@@ -777,6 +777,18 @@ static const char *rel_path(const char *path, const char *dir, size_t ndir)
     return ndir && !strncmp(path, dir, ndir) ? path + ndir : path;
 }
 
+/* Insertion sort of k files by relative path (a few files). */
+static void sort_by_rel_path(const rq_source **v, size_t k, const char *study_path, size_t ndir)
+{
+    for (size_t i = 1; i < k; i++)
+        for (size_t j = i; j > 0 && strcmp(rel_path(v[j - 1]->path, study_path, ndir),
+                                           rel_path(v[j]->path, study_path, ndir)) > 0; j--) {
+            const rq_source *t = v[j];
+            v[j] = v[j - 1];
+            v[j - 1] = t;
+        }
+}
+
 /* The study's content: the top-level file's tree without its batch
  * sections and doc:, and the text of every other file the session read
  * (the study it uses, plant, loads, networks) and the bytes of every matrix
@@ -800,13 +812,7 @@ static int base_hash(rq_session *s, const rq_node *raw, const char *study_path, 
         for (size_t j = 0; j < k; j++) dup |= !strcmp(v[j]->path, src->path);
         if (!dup) v[k++] = src;
     }
-    for (size_t i = 1; i < k; i++) /* insertion sort by relative path (a few files) */
-        for (size_t j = i; j > 0 && strcmp(rel_path(v[j - 1]->path, study_path, ndir),
-                                           rel_path(v[j]->path, study_path, ndir)) > 0; j--) {
-            const rq_source *t = v[j];
-            v[j] = v[j - 1];
-            v[j - 1] = t;
-        }
+    sort_by_rel_path(v, k, study_path, ndir);
     for (size_t i = 0; i < k; i++) {
         char tag[64];
         const char *rp = rel_path(v[i]->path, study_path, ndir);
@@ -827,13 +833,7 @@ static int base_hash(rq_session *s, const rq_node *raw, const char *study_path, 
     }
     k = 0;
     for (const rq_source *d = s->data; d; d = d->next) dv[k++] = d;
-    for (size_t i = 1; i < k; i++)
-        for (size_t j = i; j > 0 && strcmp(rel_path(dv[j - 1]->path, study_path, ndir),
-                                           rel_path(dv[j]->path, study_path, ndir)) > 0; j--) {
-            const rq_source *t = dv[j];
-            dv[j] = dv[j - 1];
-            dv[j - 1] = t;
-        }
+    sort_by_rel_path(dv, k, study_path, ndir);
     for (size_t i = 0; i < k; i++) {
         const char *rp = rel_path(dv[i]->path, study_path, ndir);
         rq_sha256_update(&h, "\ndata:", 6);

@@ -145,10 +145,7 @@ static int attach_net(rq_session *s, const rq_plant *pl, rq_rt_attach *a, const 
     a->nports = np;
     a->chan = rq_malloc((np + 1) * sizeof *a->chan);
     a->pout = rq_malloc((np + 1) * sizeof *a->pout);
-    if (!a->chan || !a->pout) {
-        s->oom = 1;
-        return -1;
-    }
+    if (!a->chan || !a->pout) return nomem(s);
     if (map) {
         /* every key must be a port (node name or label) */
         for (size_t i = 0; i < map->n; i++) {

@@ -314,7 +314,6 @@ rq_status rq_results_write_partial(const rq_results *r, const char *dir)
     if (!path) return RQ_ERR_NOMEM;
     snprintf(path, n, "%s/results.partial.json", dir);
     rq_atomic a;
-    memset(&a, 0, sizeof a);
     FILE *f = rq_atomic_open(&a, path);
     rq_status rc = RQ_ERR_IO;
     if (f) {
@@ -360,12 +359,9 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     if (rq_atomic_commit(&b) != 0 || rq_atomic_commit(&a) != 0) goto io;
     /* a partial result of an earlier failed run no longer applies */
     snprintf(path, n, "%s/results.partial.json", dir);
-    if (unlink(path) != 0 && errno != ENOENT) goto io_done;
+    int gone = unlink(path) == 0 || errno == ENOENT;
     rq_free(path);
-    return RQ_OK;
-io_done:
-    rq_free(path);
-    return RQ_ERR_IO;
+    return gone ? RQ_OK : RQ_ERR_IO;
 nonfinite:
     rq_atomic_abort(&a);
     rq_atomic_abort(&b);

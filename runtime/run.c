@@ -182,7 +182,7 @@ static rq_status study_run(const rq_study *st, const rq_run_options *o, rq_resul
         if (rc != RQ_ERR_NUMERIC || !o->keep_partial) goto fail;
         for (size_t c = 0; c < st->nconf; c++) {
             r->conf[c].name = st->conf[c].name;
-            if (!(r->conf[c].failure = rq_strdup(err[0] ? err : "numerical failure"))) goto nomem;
+            if (!(r->conf[c].failure = rq_strdup(errlen && err[0] ? err : "numerical failure"))) goto nomem;
         }
         r->nfailed = st->nconf;
         if ((rc = plant_poles(st, NULL, r)) != RQ_OK) goto fail;
@@ -203,9 +203,9 @@ static rq_status study_run(const rq_study *st, const rq_run_options *o, rq_resul
         rc = o->monolithic ? rq_eval_monolithic(st, c, r->occ, &eo, err, errlen)
                            : rq_eval_coupled(st, ifc, c, r->occ, &eo, err, errlen);
         if (rc == RQ_ERR_NUMERIC && o->keep_partial) {
-            if (!(cr->failure = rq_strdup(err[0] ? err : "numerical failure"))) goto nomem;
+            if (!(cr->failure = rq_strdup(errlen && err[0] ? err : "numerical failure"))) goto nomem;
             r->nfailed++;
-            err[0] = '\0';
+            if (errlen) err[0] = '\0';
             continue;
         }
         if (rc != RQ_OK) goto fail;
