@@ -10,7 +10,7 @@ MANDIR   ?= $(DATADIR)/man
 CC       ?= cc
 OPT      ?= -O2 -g
 SANITIZE ?=
-VERSION  := 0.1.0
+VERSION  := $(shell sed -n 's/^\#define RIDEQ_VERSION "\(.*\)"/\1/p' rideq.h)
 comma    := ,
 
 ifeq ($(SANITIZE),)
@@ -28,13 +28,22 @@ PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 CFLAGS   ?=
 LDFLAGS  ?=
-ALL_CFLAGS  = $(WARN) $(OPT) -fPIC -pthread -D_XOPEN_SOURCE=700 -I. -Icompiler -Iruntime -I$(BUILD)/gen \
-              $(PKG_CFLAGS) $(SANFLAGS) $(CFLAGS) -MMD -MP
+BASE_CFLAGS = $(WARN) $(OPT) -fPIC -pthread -D_XOPEN_SOURCE=700 $(PKG_CFLAGS) $(SANFLAGS) $(CFLAGS) -MMD -MP
+# Tests and benchmarks see every internal header; each layer of the library
+# sees only its own and the ones below (docs/architecture.md), and its
+# objects export only what rideq.h marks RQ_API.
+ALL_CFLAGS  = $(BASE_CFLAGS) -I. -Ibatch -Icompiler -Iruntime -I$(BUILD)/gen
+LIB_FLAGS   = -fvisibility=hidden -DRQ_BUILDING_LIBRARY
+RUNTIME_CFLAGS  = $(BASE_CFLAGS) $(LIB_FLAGS) -I. -Iruntime
+COMPILER_CFLAGS = $(BASE_CFLAGS) $(LIB_FLAGS) -I. -Icompiler -Iruntime -I$(BUILD)/gen
+BATCH_CFLAGS    = $(BASE_CFLAGS) $(LIB_FLAGS) -I. -Ibatch -Icompiler -Iruntime
+# The command: rideq.h and nothing else (a copy in a directory of its own).
+CLI_CFLAGS      = $(BASE_CFLAGS) -I$(BUILD)/include
 ALL_LDFLAGS = $(SANFLAGS) -pthread $(LDFLAGS)
 LIBS        = $(PKG_LIBS) -lm
 
 # Sources ----------------------------------------------------------------
-LIB_SRC   := $(sort $(wildcard compiler/*.c runtime/*.c))
+LIB_SRC   := $(sort $(wildcard runtime/*.c compiler/*.c batch/*.c))
 CLI_SRC   := $(sort $(wildcard cli/*.c))
 SCHEMAS   := $(sort $(wildcard schemas/*.json))
 TEST_SRC  := $(sort $(wildcard tests/unit/test_*.c))
@@ -55,9 +64,25 @@ $(DEPS_OK): tools/deps.sh
 	@tools/deps.sh all
 	@touch $@
 
-$(BUILD)/obj/%.o: %.c | $(DEPS_OK)
+$(BUILD)/obj/runtime/%.o: runtime/%.c | $(DEPS_OK)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+	$(CC) $(RUNTIME_CFLAGS) -c $< -o $@
+
+$(BUILD)/obj/compiler/%.o: compiler/%.c | $(DEPS_OK)
+	@mkdir -p $(@D)
+	$(CC) $(COMPILER_CFLAGS) -c $< -o $@
+
+$(BUILD)/obj/batch/%.o: batch/%.c | $(DEPS_OK)
+	@mkdir -p $(@D)
+	$(CC) $(BATCH_CFLAGS) -c $< -o $@
+
+$(BUILD)/include/rideq.h: rideq.h
+	@mkdir -p $(@D)
+	cp rideq.h $@
+
+$(BUILD)/obj/cli/%.o: cli/%.c $(BUILD)/include/rideq.h | $(DEPS_OK)
+	@mkdir -p $(@D)
+	$(CC) $(CLI_CFLAGS) -c $< -o $@
 
 $(BUILD)/gen/schemas.c: $(SCHEMAS) tools/embed.sh
 	@mkdir -p $(@D)
@@ -65,17 +90,20 @@ $(BUILD)/gen/schemas.c: $(SCHEMAS) tools/embed.sh
 
 $(BUILD)/obj/gen/schemas.o: $(BUILD)/gen/schemas.c | $(DEPS_OK)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+	$(CC) $(COMPILER_CFLAGS) -c $< -o $@
 
 $(BUILD)/librideq.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
 $(BUILD)/librideq.so: $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,librideq.so.0 $(ALL_LDFLAGS) -o $@ $^ $(LIBS)
+	$(CC) -shared -Wl,-soname,librideq.so.0 -Wl,--no-undefined $(ALL_LDFLAGS) -o $@ $^ $(LIBS)
+	ln -sf librideq.so $(BUILD)/librideq.so.0
 
-$(BUILD)/rideq: $(CLI_OBJ) $(BUILD)/librideq.a
-	$(CC) $(ALL_LDFLAGS) -o $@ $(CLI_OBJ) $(BUILD)/librideq.a $(LIBS)
+# The command links the shared library, so it can call only what the .so
+# exports; it finds it beside itself (the build) or in ../lib (installed).
+$(BUILD)/rideq: $(CLI_OBJ) $(BUILD)/librideq.so
+	$(CC) $(ALL_LDFLAGS) -o $@ $(CLI_OBJ) -L$(BUILD) -lrideq '-Wl,-rpath,$$ORIGIN:$$ORIGIN/../lib' -lm
 
 $(BUILD)/tests/%: tests/unit/%.c $(BUILD)/librideq.a | $(DEPS_OK)
 	@mkdir -p $(@D)

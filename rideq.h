@@ -21,7 +21,22 @@
 extern "C" {
 #endif
 
+/* RQ_API marks the functions librideq.so exports; the library is built with
+ * -fvisibility=hidden, so these are its whole dynamic interface. */
+#if defined(RQ_BUILDING_LIBRARY) && defined(__GNUC__)
+#define RQ_API __attribute__((visibility("default")))
+#else
+#define RQ_API
+#endif
+
+/* The version: RIDEQ_VERSION the string, RIDEQ_VERSION_NUMBER
+ * major * 10000 + minor * 100 + patch, for compile-time checks; the
+ * library's own at run time from rq_version() and rq_version_number(). */
+#define RIDEQ_VERSION_MAJOR 0
+#define RIDEQ_VERSION_MINOR 1
+#define RIDEQ_VERSION_PATCH 0
 #define RIDEQ_VERSION "0.1.0"
+#define RIDEQ_VERSION_NUMBER (RIDEQ_VERSION_MAJOR * 10000 + RIDEQ_VERSION_MINOR * 100 + RIDEQ_VERSION_PATCH)
 
 /* Status codes shared by every call that can fail. */
 typedef enum rq_status {
@@ -32,8 +47,66 @@ typedef enum rq_status {
     RQ_ERR_IO = 4
 } rq_status;
 
-const char *rq_version(void);
-const char *rq_status_string(rq_status st);
+RQ_API const char *rq_version(void);
+RQ_API int rq_version_number(void);
+RQ_API const char *rq_status_string(rq_status st);
+
+/* ---- writing outputs (runtime/jsonw.c, runtime/atomic.c) ---------------- */
+
+/* A streaming JSON writer, the one every rideq output goes through: numbers
+ * with 17 significant digits (every double round-trips), a non-finite
+ * number never written (it becomes null and sets `nonfinite`, so the caller
+ * can fail instead of printing NaN), two-space indentation, arrays of
+ * numbers on one line.  Caller-allocated (like libyaml's emitter): init,
+ * write, end; it owns nothing and borrows `out`. */
+#define RQ_JSONW_MAX_DEPTH 64
+typedef struct rq_jsonw {
+    FILE *out;
+    int depth;
+    int count[RQ_JSONW_MAX_DEPTH];   /* items written at each level */
+    int inline_[RQ_JSONW_MAX_DEPTH]; /* level is written on one line */
+    int pending_key;                 /* a key was written, value expected */
+    int nonfinite;                   /* a NaN/Inf was asked to be written */
+} rq_jsonw;
+
+RQ_API void rq_jsonw_init(rq_jsonw *w, FILE *out);
+RQ_API void rq_jsonw_obj_begin(rq_jsonw *w);
+RQ_API void rq_jsonw_obj_end(rq_jsonw *w);
+/* inline_ != 0 writes the array on one line (for numbers). */
+RQ_API void rq_jsonw_arr_begin(rq_jsonw *w, int inline_);
+RQ_API void rq_jsonw_arr_end(rq_jsonw *w);
+RQ_API void rq_jsonw_key(rq_jsonw *w, const char *key);
+RQ_API void rq_jsonw_str(rq_jsonw *w, const char *s);
+RQ_API void rq_jsonw_num(rq_jsonw *w, double v);
+RQ_API void rq_jsonw_int(rq_jsonw *w, long long v);
+RQ_API void rq_jsonw_bool(rq_jsonw *w, int v);
+RQ_API void rq_jsonw_null(rq_jsonw *w);
+/* Key + value. */
+RQ_API void rq_jsonw_kstr(rq_jsonw *w, const char *key, const char *s);
+RQ_API void rq_jsonw_knum(rq_jsonw *w, const char *key, double v);
+RQ_API void rq_jsonw_kint(rq_jsonw *w, const char *key, long long v);
+RQ_API void rq_jsonw_kbool(rq_jsonw *w, const char *key, int v);
+/* An inline array of n doubles with stride inc. */
+RQ_API void rq_jsonw_numarr(rq_jsonw *w, const double *v, size_t n, size_t inc);
+/* Finish the document with a newline. */
+RQ_API void rq_jsonw_end(rq_jsonw *w);
+
+/* Write a file all-or-nothing: rq_atomic_open creates "<path>.tmp.<pid>"
+ * in the same directory; rq_atomic_commit flushes, fsyncs and renames it
+ * over path, so a reader (or an interrupted run) sees the previous file or
+ * the complete new one.  The struct owns its stream and names until commit
+ * or abort. */
+typedef struct rq_atomic {
+    FILE *f;
+    char *path;
+    char *tmp;
+} rq_atomic;
+/* The stream to write, or NULL (errno set). */
+RQ_API FILE *rq_atomic_open(rq_atomic *a, const char *path);
+/* 0 on success; on failure the temporary is removed and -1 returned. */
+RQ_API int rq_atomic_commit(rq_atomic *a);
+/* Drop the temporary (safe after a failed or no open). */
+RQ_API void rq_atomic_abort(rq_atomic *a);
 
 /* ---- sessions and diagnostics ------------------------------------------ */
 
@@ -59,27 +132,27 @@ typedef enum rq_limit {
     RQ_LIMIT_COUNT
 } rq_limit;
 
-rq_session *rq_session_new(void);
-void rq_session_free(rq_session *s);
+RQ_API rq_session *rq_session_new(void);
+RQ_API void rq_session_free(rq_session *s);
 /* Change a limit (value > 0); returns RQ_ERR_INPUT for an unknown limit. */
-rq_status rq_session_set_limit(rq_session *s, rq_limit which, long long value);
-long long rq_session_limit(const rq_session *s, rq_limit which);
+RQ_API rq_status rq_session_set_limit(rq_session *s, rq_limit which, long long value);
+RQ_API long long rq_session_limit(const rq_session *s, rq_limit which);
 /* Errors beyond this many are counted but not kept (default 20). */
-void rq_session_set_max_errors(rq_session *s, int n);
-int rq_session_error_count(const rq_session *s);
-int rq_session_warning_count(const rq_session *s);
+RQ_API void rq_session_set_max_errors(rq_session *s, int n);
+RQ_API int rq_session_error_count(const rq_session *s);
+RQ_API int rq_session_warning_count(const rq_session *s);
 /* Print every diagnostic GCC-style: "file:line:col: error: message", the
  * source line, a caret, then notes.  color != 0 adds ANSI colours. */
-void rq_session_print_diagnostics(const rq_session *s, FILE *out, int color);
+RQ_API void rq_session_print_diagnostics(const rq_session *s, FILE *out, int color);
 /* Forget printed diagnostics (counts are kept). */
-void rq_session_clear_diagnostics(rq_session *s);
+RQ_API void rq_session_clear_diagnostics(rq_session *s);
 /* Report an error that has no source position (e.g. a missing file given on
  * the command line); message is printf-style. */
-void rq_session_report(rq_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+RQ_API void rq_session_report(rq_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* Load, validate and resolve one file of any kind (the work of `rideq
  * check`).  Returns RQ_OK or RQ_ERR_INPUT with diagnostics on s. */
-rq_status rq_check_file(rq_session *s, const char *path);
+RQ_API rq_status rq_check_file(rq_session *s, const char *path);
 
 /* ---- networks (compiler/elaborate.c, compiler/lower.c) ----------------- */
 /*
@@ -125,79 +198,79 @@ typedef struct rq_statespace_view {
 /* Load, validate and compile a network file.  On success *out is a new
  * network (free with rq_network_free) and warnings may be on s; otherwise
  * *out is NULL and the errors are on s (RQ_ERR_INPUT), or RQ_ERR_NOMEM. */
-rq_status rq_network_compile_file(rq_session *s, const char *path, rq_network **out);
-void rq_network_free(rq_network *net);
+RQ_API rq_status rq_network_compile_file(rq_session *s, const char *path, rq_network **out);
+RQ_API void rq_network_free(rq_network *net);
 
-const char *rq_network_name(const rq_network *net);
+RQ_API const char *rq_network_name(const rq_network *net);
 /* 1 for `space: 3d` networks (port labels are "node.dof"), else 0. */
-int rq_network_is_3d(const rq_network *net);
+RQ_API int rq_network_is_3d(const rq_network *net);
 
 /* DOFs the network keeps: those some element acts on, and listed port DOFs
  * (a file's network numbers its port DOFs first; use the port accessors to
  * rely on it).  comp is "x" "y" "z" "rx" "ry" "rz"; the hidden node of a
  * Maxwell element is named "NAME.mid" (or "maxwell-N.mid"), which no file
  * can refer to, with comp its DOF or "axial". */
-size_t rq_network_dof_count(const rq_network *net);
-const char *rq_network_dof_node(const rq_network *net, size_t dof);
-const char *rq_network_dof_comp(const rq_network *net, size_t dof);
+RQ_API size_t rq_network_dof_count(const rq_network *net);
+RQ_API const char *rq_network_dof_node(const rq_network *net, size_t dof);
+RQ_API const char *rq_network_dof_comp(const rq_network *net, size_t dof);
 /* Index of a node's DOF, or -1 when the network does not keep it. */
-long rq_network_find_dof(const rq_network *net, const char *node, const char *comp);
+RQ_API long rq_network_find_dof(const rq_network *net, const char *node, const char *comp);
 
 /* Port DOFs, in the order of the file's `ports:` (then by component).
  * label is "node" for a 1-D network, "node.comp" for a 3-D one. */
-size_t rq_network_port_count(const rq_network *net);
-const char *rq_network_port_label(const rq_network *net, size_t port);
-const char *rq_network_port_node(const rq_network *net, size_t port);
-const char *rq_network_port_comp(const rq_network *net, size_t port);
-size_t rq_network_port_dof(const rq_network *net, size_t port);
+RQ_API size_t rq_network_port_count(const rq_network *net);
+RQ_API const char *rq_network_port_label(const rq_network *net, size_t port);
+RQ_API const char *rq_network_port_node(const rq_network *net, size_t port);
+RQ_API const char *rq_network_port_comp(const rq_network *net, size_t port);
+RQ_API size_t rq_network_port_dof(const rq_network *net, size_t port);
 /* Port index of a label ("seat", "hub.x"; a 3-D node name alone matches
  * when the node has exactly one port DOF), or -1. */
-long rq_network_find_port(const rq_network *net, const char *label);
+RQ_API long rq_network_find_port(const rq_network *net, const char *label);
 
 /* Outputs: the port forces ("LABEL.force") first, then the declared ones. */
-size_t rq_network_output_count(const rq_network *net);
-const char *rq_network_output_name(const rq_network *net, size_t out);
-rq_net_quantity rq_network_output_quantity(const rq_network *net, size_t out);
+RQ_API size_t rq_network_output_count(const rq_network *net);
+RQ_API const char *rq_network_output_name(const rq_network *net, size_t out);
+RQ_API rq_net_quantity rq_network_output_quantity(const rq_network *net, size_t out);
 /* The DOF the output measures (for a force: the port's DOF). */
-size_t rq_network_output_dof(const rq_network *net, size_t out);
-long rq_network_find_output(const rq_network *net, const char *name);
+RQ_API size_t rq_network_output_dof(const rq_network *net, size_t out);
+RQ_API long rq_network_find_output(const rq_network *net, const char *name);
 /* "displacement", "velocity", "acceleration", "force". */
-const char *rq_net_quantity_name(rq_net_quantity q);
+RQ_API const char *rq_net_quantity_name(rq_net_quantity q);
 
 /* State space (see rq_statespace_view) and its labels. */
-void rq_network_statespace(const rq_network *net, rq_statespace_view *ss);
-const char *rq_network_state_name(const rq_network *net, size_t state);
-const char *rq_network_input_name(const rq_network *net, size_t input);
+RQ_API void rq_network_statespace(const rq_network *net, rq_statespace_view *ss);
+RQ_API const char *rq_network_state_name(const rq_network *net, size_t state);
+RQ_API const char *rq_network_input_name(const rq_network *net, size_t input);
 /* Which port an input drives and whether it is its displacement (0),
  * velocity (1) or acceleration (2). */
-size_t rq_network_input_port(const rq_network *net, size_t input);
-int rq_network_input_order(const rq_network *net, size_t input);
+RQ_API size_t rq_network_input_port(const rq_network *net, size_t input);
+RQ_API int rq_network_input_order(const rq_network *net, size_t input);
 
 /* Modes with the ports held fixed (eigenvalues of A), ascending in
  * frequency; real poles (ascending in magnitude); zero poles are left out of
  * both and rigid-body modes are counted (docs/networks.md: tolerances). */
-size_t rq_network_modes(const rq_network *net, const rq_net_mode **modes);
-size_t rq_network_real_poles(const rq_network *net, const double **poles);
-size_t rq_network_rigid_body_modes(const rq_network *net);
-size_t rq_network_zero_poles(const rq_network *net);
+RQ_API size_t rq_network_modes(const rq_network *net, const rq_net_mode **modes);
+RQ_API size_t rq_network_real_poles(const rq_network *net, const double **poles);
+RQ_API size_t rq_network_rigid_body_modes(const rq_network *net);
+RQ_API size_t rq_network_zero_poles(const rq_network *net);
 
 /* Dynamic stiffness at the ports at the complex frequency s:
  * Z_PP = Z_bb - Z_bi Z_ii^-1 Z_ib (np-by-np complex, leading dimension ldz
  * >= np).  rcond (may be NULL) receives the reciprocal condition estimate of
  * Z_ii(s).  RQ_ERR_NUMERIC when Z_ii(s) is singular (s is a pole of the
  * network with its ports fixed), RQ_ERR_NOMEM. */
-rq_status rq_network_dynstiff(const rq_network *net, double s_re, double s_im, double *Z,
+RQ_API rq_status rq_network_dynstiff(const rq_network *net, double s_re, double s_im, double *Z,
                               size_t ldz, double *rcond);
 /* Displacements of every DOF (x, complex, dof_count entries) and the values
  * of every output (y, complex, output_count entries; either may be NULL)
  * for complex port displacements xp (port_count entries) at s. */
-rq_status rq_network_response(const rq_network *net, double s_re, double s_im, const double *xp,
+RQ_API rq_status rq_network_response(const rq_network *net, double s_re, double s_im, const double *xp,
                               double *x, double *y);
 /* Frequency response to a unit acceleration of port `drive` (the other
  * ports fixed) at nf frequencies (Hz, > 0): output i at frequency k is
  * re[i + k ld] + j im[i + k ld], ld >= output_count.  On RQ_ERR_NUMERIC,
  * *fail_index (may be NULL) is the frequency where Z_ii was singular. */
-rq_status rq_network_frf(const rq_network *net, size_t drive, size_t nf, const double *freq_hz,
+RQ_API rq_status rq_network_frf(const rq_network *net, size_t drive, size_t nf, const double *freq_hz,
                          double *re, double *im, size_t ld, size_t *fail_index);
 
 /* Write A, B, C, D with input/output names: "OUT.mat" (MATLAB v5: A B C D,
@@ -205,7 +278,7 @@ rq_status rq_network_frf(const rq_network *net, size_t drive, size_t nf, const d
  * Market: OUT_A.mtx ... OUT_D.mtx, names in % comments).  Each file is
  * written atomically.  RQ_ERR_INPUT for another extension, RQ_ERR_IO
  * (errno set) when writing fails. */
-rq_status rq_network_export(const rq_network *net, const char *path);
+RQ_API rq_status rq_network_export(const rq_network *net, const char *path);
 
 /* ---- ISO 2631 (runtime/iso2631.c) --------------------------------------- */
 /* Frequency weightings, digital weighting filters and ride-quality metrics:
@@ -231,13 +304,13 @@ typedef enum rq_weighting {
 } rq_weighting;
 
 /* "Wk", ..., "none"; NULL for an invalid value. */
-const char *rq_iso_weighting_name(rq_weighting w);
+RQ_API const char *rq_iso_weighting_name(rq_weighting w);
 /* Parse "Wk", "wk", "k", "none" (case-insensitive).  Returns 0 on success,
  * -1 for an unknown name (*w untouched). */
-int rq_iso_weighting_parse(const char *name, rq_weighting *w);
+RQ_API int rq_iso_weighting_parse(const char *name, rq_weighting *w);
 /* The nominal frequency range of w (ISO 8041-1 Table 3): 0.5-80 Hz for Wk Wd
  * Wc We Wj Wb, 1-80 Hz Wm, 0.1-0.5 Hz Wf, 8-1000 Hz Wh; 0-inf for none. */
-void rq_iso_weighting_band(rq_weighting w, double *lo_hz, double *hi_hz);
+RQ_API void rq_iso_weighting_band(rq_weighting w, double *lo_hz, double *hi_hz);
 
 /* Parameters of H(s) = Hh Hl Ht Hs (ISO 2631-1 Annex A, ISO 8041-1 Table 3);
  * an infinite frequency removes its factor (INFINITY). */
@@ -245,17 +318,17 @@ typedef struct rq_iso_params {
     double f1, q1, f2, q2, f3, f4, q4, f5, q5, f6, q6, k;
 } rq_iso_params;
 /* RQ_ERR_INPUT for RQ_W_NONE or an invalid value. */
-rq_status rq_iso_weighting_params(rq_weighting w, rq_iso_params *p);
+RQ_API rq_status rq_iso_weighting_params(rq_weighting w, rq_iso_params *p);
 
 /* Exact value of the analogue weighting H(j 2 pi f) (band_limiting_only !=
  * 0: of its band-limiting part Hh Hl).  f < 0 gives the complex conjugate.
  * RQ_ERR_INPUT (and zeros) when f is not finite. */
-rq_status rq_iso_weight(rq_weighting w, int band_limiting_only, double f_hz, double *re, double *im);
+RQ_API rq_status rq_iso_weight(rq_weighting w, int band_limiting_only, double f_hz, double *re, double *im);
 /* The same as modulus (the weighting factor) and phase in degrees on the
  * continuous branch: the sum of the phases of the stage polynomials, each
  * continuous for f > 0, so no unwrapping is needed; at f -> 0+ a weighting
  * with the high-pass band limit starts at +180 deg. */
-rq_status rq_iso_weight_polar(rq_weighting w, int band_limiting_only, double f_hz, double *factor,
+RQ_API rq_status rq_iso_weight_polar(rq_weighting w, int band_limiting_only, double f_hz, double *factor,
                               double *phase_deg);
 
 /* ISO 8041-1 tolerance on the weighting factor in the central band. */
@@ -273,22 +346,22 @@ typedef struct rq_iso_filter rq_iso_filter;
 /* RQ_ERR_INPUT when fs is not finite or fs/2 is not above the bottom of the
  * nominal band; RQ_ERR_NOMEM.  *out owns the filter: free with
  * rq_iso_filter_free. */
-rq_status rq_iso_filter_new(rq_weighting w, int band_limiting_only, double fs_hz, rq_iso_filter **out);
-void rq_iso_filter_free(rq_iso_filter *f);
+RQ_API rq_status rq_iso_filter_new(rq_weighting w, int band_limiting_only, double fs_hz, rq_iso_filter **out);
+RQ_API void rq_iso_filter_free(rq_iso_filter *f);
 /* Put the filter in the steady state for a constant input x0 (0: at rest). */
-void rq_iso_filter_reset(rq_iso_filter *f, double x0);
+RQ_API void rq_iso_filter_reset(rq_iso_filter *f, double x0);
 /* Filter n samples; y may equal x. */
-void rq_iso_filter_run(rq_iso_filter *f, const double *x, double *y, size_t n);
-double rq_iso_filter_fs(const rq_iso_filter *f);
+RQ_API void rq_iso_filter_run(rq_iso_filter *f, const double *x, double *y, size_t n);
+RQ_API double rq_iso_filter_fs(const rq_iso_filter *f);
 /* Exact response of the digital filter at f (0 <= f < fs/2), as complex value
  * and as factor and continuous phase; RQ_ERR_INPUT outside that range. */
-rq_status rq_iso_filter_response(const rq_iso_filter *f, double f_hz, double *re, double *im);
-rq_status rq_iso_filter_response_polar(const rq_iso_filter *f, double f_hz, double *factor,
+RQ_API rq_status rq_iso_filter_response(const rq_iso_filter *f, double f_hz, double *re, double *im);
+RQ_API rq_status rq_iso_filter_response_polar(const rq_iso_filter *f, double f_hz, double *factor,
                                        double *phase_deg);
 /* Second-order sections b0 b1 b2 a1 a2 (a0 = 1) of the same filter, five
  * doubles per stage, for use elsewhere; returns the number of stages (at most
  * 4) and writes min(that, max_stages). */
-size_t rq_iso_filter_sos(const rq_iso_filter *f, double *sos, size_t max_stages);
+RQ_API size_t rq_iso_filter_sos(const rq_iso_filter *f, double *sos, size_t max_stages);
 
 /* Accuracy of a digital filter against the analogue weighting over the
  * nominal band (clipped below fs/2), on a dense logarithmic grid. */
@@ -300,7 +373,7 @@ typedef struct rq_iso_accuracy {
     double max_phase_deg;          /* largest |arg Hd - arg Ha| in degrees */
     int within_tolerance;          /* -11 % <= deviation <= +12 % throughout */
 } rq_iso_accuracy;
-void rq_iso_filter_accuracy(const rq_iso_filter *f, rq_iso_accuracy *acc);
+RQ_API void rq_iso_filter_accuracy(const rq_iso_filter *f, rq_iso_accuracy *acc);
 
 /* Metrics of one weighted signal (ISO 2631-1 clause 6, clause 9). */
 typedef struct rq_iso_metrics {
@@ -330,33 +403,33 @@ typedef struct rq_iso_rater_opts {
     int steady_start; /* start each filter in the steady state of the first
                        * sample, so a DC offset (gravity) gives no transient (1) */
 } rq_iso_rater_opts;
-void rq_iso_rater_opts_default(rq_iso_rater_opts *o);
+RQ_API void rq_iso_rater_opts_default(rq_iso_rater_opts *o);
 
 /* Streaming rater: n channels, each with its own weighting, constant memory
  * in the signal length (one tau-long ring buffer per channel). */
 typedef struct rq_iso_rater rq_iso_rater;
 /* w[nch] weightings; opts NULL for the defaults.  RQ_ERR_INPUT for nch == 0,
  * a bad fs, tau or settle time, or a weighting not representable at fs. */
-rq_status rq_iso_rater_new(size_t nch, const rq_weighting *w, double fs_hz,
+RQ_API rq_status rq_iso_rater_new(size_t nch, const rq_weighting *w, double fs_hz,
                            const rq_iso_rater_opts *opts, rq_iso_rater **out);
-void rq_iso_rater_free(rq_iso_rater *r);
+RQ_API void rq_iso_rater_free(rq_iso_rater *r);
 /* Feed nframes frames of nch interleaved samples (frame-major). */
-void rq_iso_rater_push(rq_iso_rater *r, const double *frames, size_t nframes);
+RQ_API void rq_iso_rater_push(rq_iso_rater *r, const double *frames, size_t nframes);
 /* Metrics so far of channel ch (zeros before any sample counted). */
-void rq_iso_rater_metrics(const rq_iso_rater *r, size_t ch, rq_iso_metrics *m);
+RQ_API void rq_iso_rater_metrics(const rq_iso_rater *r, size_t ch, rq_iso_metrics *m);
 /* The filter of channel ch (NULL for RQ_W_NONE), owned by the rater. */
-const rq_iso_filter *rq_iso_rater_filter(const rq_iso_rater *r, size_t ch);
+RQ_API const rq_iso_filter *rq_iso_rater_filter(const rq_iso_rater *r, size_t ch);
 
 /* Running r.m.s. history of an already weighted signal x[n] (6.3.1): linear
  * (exponential == 0, trailing window of tau, zero before the start) or
  * exponential (time constant tau).  The same recurrences as the rater. */
-rq_status rq_iso_running_rms(const double *x, size_t n, double fs_hz, double tau_s, int exponential,
+RQ_API rq_status rq_iso_running_rms(const double *x, size_t n, double fs_hz, double tau_s, int exponential,
                              double *out);
 
 /* VDV estimated for an exposure of exposure_s from one measured over
  * measured_s: vdv (exposure/measured)^(1/4) (ISO 2631-1 6.3.2, repeated
  * exposure); 0 when either time is not positive. */
-double rq_iso_vdv_for_exposure(double vdv, double measured_s, double exposure_s);
+RQ_API double rq_iso_vdv_for_exposure(double vdv, double measured_s, double exposure_s);
 
 /* ---- assessment: postures, k-factors, comfort, health, sickness ---- */
 typedef enum rq_posture { RQ_POSTURE_SEATED, RQ_POSTURE_STANDING, RQ_POSTURE_RECUMBENT } rq_posture;
@@ -369,23 +442,23 @@ typedef enum rq_purpose {
 /* Vehicle axes: z is vertical in every posture. */
 typedef enum rq_axis { RQ_AXIS_X, RQ_AXIS_Y, RQ_AXIS_Z, RQ_AXIS_RX, RQ_AXIS_RY, RQ_AXIS_RZ, RQ_AXIS_COUNT } rq_axis;
 
-const char *rq_iso_posture_name(rq_posture p);
-const char *rq_iso_location_name(rq_location l);
-const char *rq_iso_purpose_name(rq_purpose p);
-const char *rq_iso_axis_name(rq_axis a);
+RQ_API const char *rq_iso_posture_name(rq_posture p);
+RQ_API const char *rq_iso_location_name(rq_location l);
+RQ_API const char *rq_iso_purpose_name(rq_purpose p);
+RQ_API const char *rq_iso_axis_name(rq_axis a);
 /* Parse the names above ("seated", "seat", "comfort", "x", also "sickness"
  * and "motion-sickness"); 0 on success, -1 when unknown. */
-int rq_iso_posture_parse(const char *s, rq_posture *p);
-int rq_iso_location_parse(const char *s, rq_location *l);
-int rq_iso_purpose_parse(const char *s, rq_purpose *p);
-int rq_iso_axis_parse(const char *s, rq_axis *a);
+RQ_API int rq_iso_posture_parse(const char *s, rq_posture *p);
+RQ_API int rq_iso_location_parse(const char *s, rq_location *l);
+RQ_API int rq_iso_purpose_parse(const char *s, rq_purpose *p);
+RQ_API int rq_iso_axis_parse(const char *s, rq_axis *a);
 
 /* Weighting and multiplying factor k for one axis (ISO 2631-1 7.2, 8.2, 8.3,
  * 9.2).  Returns RQ_OK, or RQ_ERR_INPUT when the standard gives no guidance
  * for that combination; *why (when not NULL) gets a static explanation in
  * either case (NULL when there is nothing to say).  k = 0 means the axis is
  * not part of that assessment (x, y for motion sickness). */
-rq_status rq_iso_axis_factor(rq_posture p, rq_location l, rq_purpose pu, rq_axis a, rq_weighting *w,
+RQ_API rq_status rq_iso_axis_factor(rq_posture p, rq_location l, rq_purpose pu, rq_axis a, rq_weighting *w,
                              double *k, const char **why);
 
 /* Comfort reactions of ISO 2631-1 Annex C.2.3 in the standard's wording.  The
@@ -393,7 +466,7 @@ rq_status rq_iso_axis_factor(rq_posture p, rq_location l, rq_purpose pu, rq_axis
  * closed at both ends except "less than 0.315" and "greater than 2".  Writes
  * up to RQ_ISO_COMFORT_MAX labels (static strings), returns how many. */
 #define RQ_ISO_COMFORT_MAX 6
-int rq_iso_comfort_classes(double a_v, const char **labels);
+RQ_API int rq_iso_comfort_classes(double a_v, const char **labels);
 
 /* Health guidance caution zone (ISO 2631-1 Annex B).  Defaults: Eq. B.1
  * (a_w T^(1/2) constant) with 0.43 and 0.86 m/s^2 at 8 h and Eq. B.2
@@ -404,10 +477,10 @@ typedef struct rq_iso_health_zone {
     double b2_lower, b2_upper; /* m/s^1.75 */
     double ref_s;              /* 8 h */
 } rq_iso_health_zone;
-void rq_iso_health_zone_default(rq_iso_health_zone *z);
+RQ_API void rq_iso_health_zone_default(rq_iso_health_zone *z);
 
 typedef enum rq_health_position { RQ_HEALTH_BELOW, RQ_HEALTH_WITHIN, RQ_HEALTH_ABOVE } rq_health_position;
-const char *rq_iso_health_position_name(rq_health_position p); /* "below", "within", "above" */
+RQ_API const char *rq_iso_health_position_name(rq_health_position p); /* "below", "within", "above" */
 typedef struct rq_iso_health {
     double exposure_s;
     double a_w;                      /* k a_w of the worst axis */
@@ -418,13 +491,13 @@ typedef struct rq_iso_health {
     int outside_range;               /* exposure outside 10 min - 24 h of Fig. B.1 */
 } rq_iso_health;
 /* a_w and vdv are the worst axis's k-weighted values. */
-rq_status rq_iso_health_assess(const rq_iso_health_zone *z, double a_w, double vdv, double exposure_s,
+RQ_API rq_status rq_iso_health_assess(const rq_iso_health_zone *z, double a_w, double vdv, double exposure_s,
                                rq_iso_health *out);
 
 /* Percentage of unadapted adults who may vomit, K_m MSDV_z (ISO 2631-1
  * Annex D, K_m = 1/3 for a mixed population of adults). */
 #define RQ_ISO_KM (1.0 / 3.0)
-double rq_iso_sickness_percent(double msdv_z);
+RQ_API double rq_iso_sickness_percent(double msdv_z);
 /* Median perception threshold: 0.015 m/s^2 peak, Wk (Annex C.3). */
 #define RQ_ISO_PERCEPTION_PEAK 0.015
 
@@ -470,7 +543,7 @@ typedef struct rq_iso_harmonic_result {
  * window of the exposure (at most 2^24 samples), result.commensurate = 0.
  * RQ_ERR_INPUT on bad arguments, RQ_ERR_NUMERIC when a result overflows
  * (amplitudes near the top of the double range), RQ_ERR_NOMEM. */
-rq_status rq_iso_rate_harmonic(size_t naxes, const rq_iso_harmonic_axis *axes, size_t nfreq,
+RQ_API rq_status rq_iso_rate_harmonic(size_t naxes, const rq_iso_harmonic_axis *axes, size_t nfreq,
                                const double *freq_hz, double exposure_s, double tau_s,
                                rq_iso_harmonic_result *out);
 
@@ -497,7 +570,7 @@ typedef struct rq_iso_rate_request {
     void (*progress)(void *ctx, unsigned long long rows, double fraction);
     void *progress_ctx;
 } rq_iso_rate_request;
-void rq_iso_rate_request_init(rq_iso_rate_request *r);
+RQ_API void rq_iso_rate_request_init(rq_iso_rate_request *r);
 
 typedef struct rq_iso_channel_report {
     rq_axis axis;
@@ -541,7 +614,7 @@ typedef struct rq_iso_report {
  * (line, column) and give RQ_ERR_INPUT; no value is ever taken as zero.
  * RQ_ERR_NUMERIC (reported on s) when the values are so large that a metric
  * overflows.  Streams: memory does not grow with the number of rows. */
-rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_request *req,
+RQ_API rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_request *req,
                           rq_iso_report *rep);
 
 /* ---- studies (compiler/studyc.c, runtime/couple.c, runtime/run.c) ------ */
@@ -555,27 +628,27 @@ typedef struct rq_study rq_study;
 typedef struct rq_results rq_results;
 
 /* Load and elaborate a study with everything it refers to; errors on s. */
-rq_status rq_study_load(rq_session *s, const char *path, rq_study **out);
-void rq_study_free(rq_study *st);
-const char *rq_study_name(const rq_study *st);
-size_t rq_study_seat_count(const rq_study *st);
-const char *rq_study_seat_name(const rq_study *st, size_t seat);
-int rq_study_seat_is_crew(const rq_study *st, size_t seat);
-long rq_study_find_seat(const rq_study *st, const char *name);
-size_t rq_study_config_count(const rq_study *st);
-const char *rq_study_config_name(const rq_study *st, size_t conf);
-size_t rq_study_baseline(const rq_study *st);
-size_t rq_study_harmonic_count(const rq_study *st);
-double rq_study_harmonic_hz(const rq_study *st, size_t h);
+RQ_API rq_status rq_study_load(rq_session *s, const char *path, rq_study **out);
+RQ_API void rq_study_free(rq_study *st);
+RQ_API const char *rq_study_name(const rq_study *st);
+RQ_API size_t rq_study_seat_count(const rq_study *st);
+RQ_API const char *rq_study_seat_name(const rq_study *st, size_t seat);
+RQ_API int rq_study_seat_is_crew(const rq_study *st, size_t seat);
+RQ_API long rq_study_find_seat(const rq_study *st, const char *name);
+RQ_API size_t rq_study_config_count(const rq_study *st);
+RQ_API const char *rq_study_config_name(const rq_study *st, size_t conf);
+RQ_API size_t rq_study_baseline(const rq_study *st);
+RQ_API size_t rq_study_harmonic_count(const rq_study *st);
+RQ_API double rq_study_harmonic_hz(const rq_study *st, size_t h);
 /* evaluate: {overall: true} in the study file. */
-int rq_study_wants_overall(const rq_study *st);
+RQ_API int rq_study_wants_overall(const rq_study *st);
 
 /* Write a plant as a state space: OUT.mat (A B C D; MATLAB v5, or v7.3 when
  * v73) or OUT_A.mtx ... OUT_D.mtx (Matrix Market), and OUT.yaml, a plant
  * document that reads them back through the statespace route.  channels
  * (comma-separated, NULL for all) selects inputs and outputs.  Errors on s
  * (the plant) or in err (the export). */
-rq_status rq_plant_export(rq_session *s, const char *plant_path, const char *out_path, const char *channels, int v73,
+RQ_API rq_status rq_plant_export(rq_session *s, const char *plant_path, const char *out_path, const char *channels, int v73,
                           char *err, size_t errlen);
 
 /* Frequency responses of a plant or a study configuration (`rideq frf`):
@@ -585,18 +658,18 @@ rq_status rq_plant_export(rq_session *s, const char *plant_path, const char *out
  * (NULL: the baseline) and every seat occupied, coupled as in rq_study_run.
  * Errors on s (input files) or in err. */
 typedef struct rq_frf_table rq_frf_table;
-rq_status rq_model_frf(rq_session *s, const char *path, const char *config, size_t ndrive, const char *const *drive,
+RQ_API rq_status rq_model_frf(rq_session *s, const char *path, const char *config, size_t ndrive, const char *const *drive,
                        size_t nf, const double *f_hz, rq_frf_table **out, char *err, size_t errlen);
-size_t rq_frf_table_count(const rq_frf_table *t);
-size_t rq_frf_table_points(const rq_frf_table *t);
+RQ_API size_t rq_frf_table_count(const rq_frf_table *t);
+RQ_API size_t rq_frf_table_points(const rq_frf_table *t);
 /* Entry i: arrays re, im of rq_frf_table_points values (borrowed). */
-void rq_frf_table_entry(const rq_frf_table *t, size_t i, const char **drive, const char **output,
+RQ_API void rq_frf_table_entry(const rq_frf_table *t, size_t i, const char **drive, const char **output,
                         const char **quantity, const double **re, const double **im);
-void rq_frf_table_free(rq_frf_table *t);
+RQ_API void rq_frf_table_free(rq_frf_table *t);
 /* The `kind:` of a file (NULL after reporting errors on s). */
-const char *rq_document_kind(rq_session *s, const char *path);
+RQ_API const char *rq_document_kind(rq_session *s, const char *path);
 /* 1 when the file's top-level mapping has key (0 also after errors on s). */
-int rq_document_has_key(rq_session *s, const char *path, const char *key);
+RQ_API int rq_document_has_key(rq_session *s, const char *path, const char *key);
 
 typedef struct rq_run_options {
     int monolithic;                 /* solve one monolithic system instead of the interface */
@@ -607,18 +680,18 @@ typedef struct rq_run_options {
                                      * return the others: RQ_ERR_NUMERIC with *out set and
                                      * rq_results_complete() == 0 (rq_results_write_partial) */
 } rq_run_options;
-void rq_run_options_init(rq_run_options *o);
+RQ_API void rq_run_options_init(rq_run_options *o);
 
 /* Evaluate every configuration.  RQ_ERR_NUMERIC with a message in err when
  * an interface system is singular (the message names the configuration and
  * frequency). */
-rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results **out, char *err, size_t errlen);
-void rq_results_free(rq_results *r);
+RQ_API rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results **out, char *err, size_t errlen);
+RQ_API void rq_results_free(rq_results *r);
 /* 1 when every configuration was evaluated; 0 for a partial result (only
  * with keep_partial), whose failed configurations have no ratings. */
-int rq_results_complete(const rq_results *r);
+RQ_API int rq_results_complete(const rq_results *r);
 /* The reason configuration conf failed, or NULL when it was evaluated. */
-const char *rq_results_failure(const rq_results *r, size_t conf);
+RQ_API const char *rq_results_failure(const rq_results *r, size_t conf);
 
 typedef struct rq_seat_rating {
     int occupied;
@@ -630,24 +703,24 @@ typedef struct rq_seat_rating {
     double vdv_rel;       /* vdv / baseline vdv, same seat and occupancy */
     double crest_factor;
 } rq_seat_rating;
-void rq_results_seat(const rq_results *r, size_t conf, size_t seat, rq_seat_rating *out);
+RQ_API void rq_results_seat(const rq_results *r, size_t conf, size_t seat, rq_seat_rating *out);
 /* Complex peak acceleration at a seat's rating point (m/s^2), axis 0..2. */
-void rq_results_acc(const rq_results *r, size_t conf, size_t seat, size_t h, int axis, double *re, double *im);
+RQ_API void rq_results_acc(const rq_results *r, size_t conf, size_t seat, size_t h, int axis, double *re, double *im);
 /* Performance index (paper Eq. 16) of the occupancy used. */
-double rq_results_pi(const rq_results *r, size_t conf);
+RQ_API double rq_results_pi(const rq_results *r, size_t conf);
 /* Reciprocal condition estimate of the coupled system, smallest over harmonics. */
-double rq_results_rcond(const rq_results *r, size_t conf);
+RQ_API double rq_results_rcond(const rq_results *r, size_t conf);
 
 /* results.json and seats.csv in dir (created if needed), each written
  * atomically; RQ_ERR_IO with errno set on failure. */
-rq_status rq_results_write(const rq_results *r, const char *dir);
+RQ_API rq_status rq_results_write(const rq_results *r, const char *dir);
 /* A partial result (rq_results_complete() == 0): only DIR/results.partial.json,
  * with "complete": false and the failures; the files of an earlier good run
  * are left as they are.  rq_results_write of a partial result does the same;
  * of a complete one it removes a stale results.partial.json. */
-rq_status rq_results_write_partial(const rq_results *r, const char *dir);
-void rq_results_print_table(const rq_results *r, FILE *out);
-void rq_results_print_json(const rq_results *r, FILE *out);
+RQ_API rq_status rq_results_write_partial(const rq_results *r, const char *dir);
+RQ_API void rq_results_print_table(const rq_results *r, FILE *out);
+RQ_API void rq_results_print_json(const rq_results *r, FILE *out);
 
 /* ---- batch (compiler/batch.c, runtime/sweep.c) ---- */
 /*
@@ -666,26 +739,26 @@ void rq_results_print_json(const rq_results *r, FILE *out);
  * device.NAME.P (NAME may be a glob), occupant.P, seat.P, seat.SEAT.occupant.P,
  * seat.SEAT.seat.P.  RQ_ERR_INPUT for a malformed path (reported on s); a
  * path that names nothing is an error when the study loads. */
-rq_status rq_session_set_override(rq_session *s, const char *path, double value);
+RQ_API rq_status rq_session_set_override(rq_session *s, const char *path, double value);
 /* One command-line `--set PATH=VALUE` (rideq run): PATH as above, VALUE a
  * number or an expression over the params of the study at study_path (as
  * the file gives them) and the constants pi and g.  Errors are reported on s
  * with the argument as their position ("--set PATH=VALUE: error: ..."); a
  * path that names nothing is reported when the study loads.  *value (may be
  * NULL) gets the value.  RQ_ERR_INPUT, RQ_ERR_NOMEM. */
-rq_status rq_session_set_override_arg(rq_session *s, const char *study_path, const char *arg, double *value);
+RQ_API rq_status rq_session_set_override_arg(rq_session *s, const char *study_path, const char *arg, double *value);
 /* Report every override that no document took; returns how many. */
-int rq_session_check_overrides(rq_session *s);
+RQ_API int rq_session_check_overrides(rq_session *s);
 
 typedef struct rq_batch rq_batch;
 
 /* Load a study and elaborate its sweep:, population: and optimize:
  * sections (positioned errors on s).  *out is owned by the caller. */
-rq_status rq_batch_load(rq_session *s, const char *study_path, rq_batch **out);
-void rq_batch_free(rq_batch *b);
-int rq_batch_has_sweep(const rq_batch *b);      /* sweep: or population: */
-int rq_batch_has_optimize(const rq_batch *b);
-size_t rq_batch_point_count(const rq_batch *b);
+RQ_API rq_status rq_batch_load(rq_session *s, const char *study_path, rq_batch **out);
+RQ_API void rq_batch_free(rq_batch *b);
+RQ_API int rq_batch_has_sweep(const rq_batch *b);      /* sweep: or population: */
+RQ_API int rq_batch_has_optimize(const rq_batch *b);
+RQ_API size_t rq_batch_point_count(const rq_batch *b);
 
 typedef struct rq_batch_options {
     int nthreads;                   /* points evaluated at once; 0: all cores */
@@ -696,7 +769,7 @@ typedef struct rq_batch_options {
     void *ctx;
     int no_report;                  /* 1: no report.html and plots/ (runtime/sweep_report.c) */
 } rq_batch_options;
-void rq_batch_options_init(rq_batch_options *o);
+RQ_API void rq_batch_options_init(rq_batch_options *o);
 
 typedef struct rq_batch_report {
     size_t points;                  /* in the whole sweep */
@@ -713,16 +786,16 @@ typedef struct rq_batch_report {
  * in dir are not computed again.  RQ_ERR_IO / RQ_ERR_NOMEM with a message
  * in err; failed points are counted in rep->failed and do not stop the
  * others. */
-rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_options *o, rq_batch_report *rep,
+RQ_API rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_options *o, rq_batch_report *rep,
                        char *err, size_t errlen);
 /* Combine shard directories (same manifest) into out: the files a single
  * run writes, byte for byte, and their points.  RQ_ERR_INPUT when the
  * manifests differ. */
-rq_status rq_sweep_merge(size_t ndirs, const char *const *dirs, const char *out, rq_batch_report *rep, char *err,
+RQ_API rq_status rq_sweep_merge(size_t ndirs, const char *const *dirs, const char *out, rq_batch_report *rep, char *err,
                          size_t errlen);
 /* The same with options: only o->no_report is read (o NULL: the report is
  * written, as by a single run). */
-rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char *out, const rq_batch_options *o,
+RQ_API rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char *out, const rq_batch_options *o,
                               rq_batch_report *rep, char *err, size_t errlen);
 
 /* Evaluate many studies at once (`rideq batch`), jobs at a time (0: all
@@ -732,7 +805,7 @@ rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char 
  * that fails does not stop the others: status[i] gets its status and
  * message[i] (malloc'ed, free() it; NULL when ok) its diagnostics.  Returns
  * how many failed.  The outputs do not depend on jobs. */
-size_t rq_batch_run_studies(size_t n, const char *const *paths, const char *outdir, int jobs, rq_status *status,
+RQ_API size_t rq_batch_run_studies(size_t n, const char *const *paths, const char *outdir, int jobs, rq_status *status,
                             char **message);
 
 #define RQ_OPT_MAX_VARS 16
@@ -751,7 +824,7 @@ typedef struct rq_optimize_report {
  * (points are not cached: they are many and cheap).
  * RQ_ERR_NUMERIC when NLopt fails or the objective cannot be evaluated at
  * the start. */
-rq_status rq_optimize_run(const rq_batch *b, const char *dir, const rq_batch_options *o, rq_optimize_report *rep,
+RQ_API rq_status rq_optimize_run(const rq_batch *b, const char *dir, const rq_batch_options *o, rq_optimize_report *rep,
                           char *err, size_t errlen);
 
 /* ---- overall rating (runtime/enumerate.c; docs/overall.md) ------------- */
@@ -793,7 +866,7 @@ typedef struct rq_overall_options {
     void (*visit)(void *ctx, size_t conf, unsigned long long mask, double pi);
 } rq_overall_options;
 
-void rq_overall_options_init(rq_overall_options *o);
+RQ_API void rq_overall_options_init(rq_overall_options *o);
 
 /* Rate every configuration (or o->conf) over the seating distributions.
  * *out owns the result (free with rq_overall_free).  RQ_ERR_NUMERIC with a
@@ -801,17 +874,17 @@ void rq_overall_options_init(rq_overall_options *o);
  * (the message names the configuration, the frequency and the seats),
  * RQ_ERR_INPUT for an exhaustive run of more than 40 passenger seats,
  * RQ_ERR_NOMEM. */
-rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o, rq_overall **out, char *err,
+RQ_API rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o, rq_overall **out, char *err,
                          size_t errlen);
-void rq_overall_free(rq_overall *ov);
+RQ_API void rq_overall_free(rq_overall *ov);
 
-int rq_overall_interrupted(const rq_overall *ov);
-int rq_overall_exhaustive(const rq_overall *ov);
-size_t rq_overall_passenger_count(const rq_overall *ov);  /* N_s */
-size_t rq_overall_crew_count(const rq_overall *ov);
-size_t rq_overall_config_count(const rq_overall *ov);     /* configurations rated */
+RQ_API int rq_overall_interrupted(const rq_overall *ov);
+RQ_API int rq_overall_exhaustive(const rq_overall *ov);
+RQ_API size_t rq_overall_passenger_count(const rq_overall *ov);  /* N_s */
+RQ_API size_t rq_overall_crew_count(const rq_overall *ov);
+RQ_API size_t rq_overall_config_count(const rq_overall *ov);     /* configurations rated */
 /* Study index of the k-th configuration rated. */
-size_t rq_overall_config(const rq_overall *ov, size_t k);
+RQ_API size_t rq_overall_config(const rq_overall *ov, size_t k);
 
 typedef struct rq_overall_row {
     size_t n_p;
@@ -824,7 +897,7 @@ typedef struct rq_overall_row {
     const unsigned char *seats_max;
 } rq_overall_row;
 /* Row n_p (0 … N_s) of the k-th configuration rated. */
-void rq_overall_get_row(const rq_overall *ov, size_t k, size_t n_p, rq_overall_row *row);
+RQ_API void rq_overall_get_row(const rq_overall *ov, size_t k, size_t n_p, rq_overall_row *row);
 
 typedef struct rq_overall_stats {
     double seconds;                   /* wall clock of the run */
@@ -837,17 +910,17 @@ typedef struct rq_overall_stats {
     double max_drift;                 /* largest relative difference, updated vs fresh */
     double setup_seconds;             /* plant receptances and the plan */
 } rq_overall_stats;
-void rq_overall_get_stats(const rq_overall *ov, rq_overall_stats *s);
+RQ_API void rq_overall_get_stats(const rq_overall *ov, rq_overall_stats *s);
 
 /* Add the overall rating to a study's results: results.json gets the key
  * "overall", rq_results_write writes overall.csv too, the table prints the
  * per-n_p summary (runtime/emit.c).  Borrows ov: it must outlive r's use. */
-void rq_results_set_overall(rq_results *r, const rq_overall *ov);
+RQ_API void rq_results_set_overall(rq_results *r, const rq_overall *ov);
 /* Record the parameter overrides the run was loaded with (rideq run --set):
  * results.json gets "overrides": [{"path", "value"}], in this order.
  * Borrows paths and values: they must outlive r's use.  n = 0: none (the
  * key is left out). */
-void rq_results_set_overrides(rq_results *r, size_t n, const char *const *paths, const double *values);
+RQ_API void rq_results_set_overrides(rq_results *r, size_t n, const char *const *paths, const double *values);
 
 /* ---- report (runtime/report.c) ---- */
 /*
@@ -867,7 +940,7 @@ typedef struct rq_report_options {
     double frf_from_hz, frf_to_hz;    /* their range (0: whole decades around the harmonics) */
     int nthreads;                     /* plant response threads (0: all cores) */
 } rq_report_options;
-void rq_report_options_init(rq_report_options *o);
+RQ_API void rq_report_options_init(rq_report_options *o);
 /* Write the figures and report.html into dir (created if needed), each file
  * atomically.  Borrows r and o->overall (o may be NULL: defaults).  A
  * frequency response that cannot be computed (a grid frequency on an
@@ -875,7 +948,7 @@ void rq_report_options_init(rq_report_options *o);
  * report's warnings say why.  RQ_ERR_IO (errno set) when a file cannot be
  * written, RQ_ERR_NOMEM; the message is in err.  Like rq_overall_run it
  * runs the BLAS single-threaded meanwhile (a process-wide setting). */
-rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const char *dir, char *err,
+RQ_API rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const char *dir, char *err,
                           size_t errlen);
 
 #ifdef __cplusplus

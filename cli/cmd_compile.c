@@ -8,9 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "atomic.h"
 #include "cli.h"
-#include "jsonw.h"
 
 static const char usage[] = "usage: rideq compile FILE [--json] [-o OUT.json|OUT.mat|OUT.mtx] [--limit NAME=N]...";
 

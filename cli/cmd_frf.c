@@ -12,7 +12,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "jsonw.h"
 
 static const char usage[] =
     "usage: rideq frf FILE --drive PORT|INPUT[,...] [--output NAME]... [--config NAME] "

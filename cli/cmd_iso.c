@@ -16,7 +16,6 @@
 #include <unistd.h>
 
 #include "cli.h"
-#include "jsonw.h"
 
 static const char usage_weights[] =
     "usage: rideq iso weights --weighting W [--band-limiting]\n"

@@ -12,20 +12,6 @@
 
 const rq_span rq_nospan = {{NULL, 0, 0}, {NULL, 0, 0}};
 
-const char *rq_version(void) { return RIDEQ_VERSION; }
-
-const char *rq_status_string(rq_status st)
-{
-    switch (st) {
-    case RQ_OK: return "ok";
-    case RQ_ERR_NUMERIC: return "numerical failure";
-    case RQ_ERR_INPUT: return "bad input";
-    case RQ_ERR_NOMEM: return "out of memory";
-    case RQ_ERR_IO: return "input/output error";
-    }
-    return "unknown status";
-}
-
 rq_session *rq_session_new(void)
 {
     rq_session *s = rq_calloc(1, sizeof *s);

@@ -67,6 +67,7 @@
 #include "enumerate.h"
 #include "la_hess.h"
 #include "mem.h"
+#include "pool.h"
 #include "study.h"
 
 #define EXHAUSTIVE_LIMIT 40     /* passenger seats: 2^40 distributions */
@@ -952,7 +953,6 @@ struct pool {
     void *job;                 /* the engine's shared data */
     size_t ntask, nworkers;
     work *w;                   /* per worker */
-    atomic_size_t next;
     atomic_int abort;          /* error or stop */
     atomic_ullong evaluated;   /* distributions */
     atomic_size_t done;        /* tasks */
@@ -961,7 +961,7 @@ struct pool {
     size_t rc_task;
     char err[512];
     int stopped;
-    double t0, last_report;
+    double t0, last_report;    /* last_report: under mu */
     const char *what;
 };
 
@@ -982,7 +982,6 @@ static void report(pool *pl, int force)
 {
     if (!pl->o->progress) return;
     double t = now_s();
-    if (!force && t - pl->last_report < 0.1) return;
     if (force) pthread_mutex_lock(&pl->mu);
     else if (pthread_mutex_trylock(&pl->mu) != 0) return;
     if (force || t - pl->last_report >= 0.1) {
@@ -1006,55 +1005,28 @@ static void fail_task(pool *pl, size_t task, rq_status rc, const char *msg)
     atomic_store(&pl->abort, 1);
 }
 
-typedef struct wctx {
-    pool *pl;
-    size_t id;
-} wctx;
-
-static void *worker(void *arg)
+/* One task on the shared pool (runtime/pool.c): 0 to go on, 1 to stop the
+ * others after an error or a stop request. */
+static int pool_task(size_t t, size_t worker, void *ctx)
 {
-    wctx *c = arg;
-    pool *pl = c->pl;
-    for (;;) {
-        if (pool_stop(pl)) break;
-        size_t t = atomic_fetch_add(&pl->next, 1);
-        if (t >= pl->ntask) break;
-        rq_status rc = pl->fn(pl, t, c->id);
-        if (rc != RQ_OK) break;
-        atomic_fetch_add(&pl->done, 1);
-        report(pl, 0);
-    }
-    return NULL;
-}
-
-static size_t thread_count(const rq_overall_options *o, size_t ntask)
-{
-    long n = o->nthreads > 0 ? o->nthreads : sysconf(_SC_NPROCESSORS_ONLN);
-    if (n < 1) n = 1;
-    if (n > 256) n = 256;
-    if ((size_t)n > ntask) n = ntask ? (long)ntask : 1;
-    return (size_t)n;
+    pool *pl = ctx;
+    if (pool_stop(pl)) return 1;
+    rq_status rc = pl->fn(pl, t, worker);
+    if (rc != RQ_OK) return 1;
+    atomic_fetch_add(&pl->done, 1);
+    report(pl, 0);
+    return 0;
 }
 
 /* Run every task; the pool's workspaces must be ready.  Returns the error of
  * the lowest failing task, or RQ_OK (pl->stopped when interrupted). */
 static rq_status pool_run(pool *pl)
 {
-    atomic_init(&pl->next, 0);
     atomic_init(&pl->abort, 0);
     atomic_init(&pl->done, 0);
     pl->t0 = now_s();
     pl->last_report = pl->t0;
-    wctx ctx[256];
-    pthread_t th[256];
-    size_t started = 0;
-    for (size_t i = 0; i < pl->nworkers; i++) ctx[i] = (wctx){pl, i};
-    for (size_t i = 1; i < pl->nworkers; i++) {
-        if (pthread_create(&th[i], NULL, worker, &ctx[i]) != 0) break;
-        started = i;
-    }
-    worker(&ctx[0]);
-    for (size_t i = 1; i <= started; i++) pthread_join(th[i], NULL);
+    rq_pool_run(pl->ntask, pl->nworkers, pool_task, pl);
     report(pl, 1);
     return pl->rc;
 }
@@ -1066,7 +1038,7 @@ static int pool_init(pool *pl, const plan *p, const rq_overall_options *o, size_
     pl->o = o;
     pl->ntask = ntask;
     pl->what = what;
-    pl->nworkers = thread_count(o, ntask);
+    pl->nworkers = rq_pool_workers(o->nthreads, ntask);
     atomic_init(&pl->evaluated, 0);
     pthread_mutex_init(&pl->mu, NULL);
     pl->w = rq_calloc(pl->nworkers, sizeof *pl->w);

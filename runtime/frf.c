@@ -35,12 +35,11 @@
 #include "frf.h"
 #include "la_hess.h"
 #include "mem.h"
+#include "pool.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <string.h>
-#include <unistd.h>
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define RQ_FRF_X86 1
@@ -74,16 +73,9 @@ struct rq_frf_plan {
 
 /* ---- small helpers ------------------------------------------------------------ */
 
-static void *xalloc(size_t count, size_t size)
-{
-    if (size && count > ((size_t)-1) / size / 2) return NULL;
-    size_t bytes = count * size;
-    return rq_malloc(bytes ? bytes : 1);
-}
-
 static double *dup_mat(size_t r, size_t c, const double *a, size_t lda)
 {
-    double *d = xalloc(r * c, sizeof *d);
+    double *d = rq_malloc_array(r * c, sizeof *d);
     if (!d) return NULL;
     for (size_t j = 0; j < c; j++)
         for (size_t i = 0; i < r; i++) d[i + j * r] = a[i + j * lda];
@@ -182,10 +174,10 @@ rq_status rq_frf_plan_ss(size_t n, size_t m, size_t p, const double *A, size_t l
     pl->negH = dup_mat(n, n, A, lda);
     pl->Bt = dup_mat(n, m, B, ldb);
     Cq = dup_mat(p, n, C, ldc);
-    pl->negCt = xalloc(p * n, sizeof *pl->negCt);
-    pl->offsum = xalloc(n, sizeof *pl->offsum);
-    pl->bnorm = xalloc(m, sizeof *pl->bnorm);
-    scale = xalloc(n, sizeof *scale);
+    pl->negCt = rq_malloc_array(p * n, sizeof *pl->negCt);
+    pl->offsum = rq_malloc_array(n, sizeof *pl->offsum);
+    pl->bnorm = rq_malloc_array(m, sizeof *pl->bnorm);
+    scale = rq_malloc_array(n, sizeof *scale);
     if (!pl->negH || !pl->Bt || !Cq || !pl->negCt || !pl->offsum || !pl->bnorm || !scale)
         goto fail;
     if (D && !(pl->D = dup_mat(p, m, D, ldd))) goto fail;
@@ -509,15 +501,15 @@ static int ss_ws_init(ss_ws *w, const rq_frf_plan *pl)
     size_t n = pl->n ? pl->n : 1;
     memset(w, 0, sizeof *w);
     w->mp = round4(pl->m + 1);
-    w->W = xalloc(n * 2 * w->mp, sizeof *w->W);
-    w->cr = xalloc(n, sizeof *w->cr);
-    w->ci = xalloc(n, sizeof *w->ci);
-    w->Sr = xalloc(n * RQ_FRF_NB, sizeof *w->Sr);
-    w->Si = xalloc(n * RQ_FRF_NB, sizeof *w->Si);
-    w->lr = xalloc(n, sizeof *w->lr);
-    w->li = xalloc(n, sizeof *w->li);
-    w->swap = xalloc(n, sizeof *w->swap);
-    w->Gw = xalloc((pl->p ? pl->p : 1) * 2 * w->mp, sizeof *w->Gw);
+    w->W = rq_malloc_array(n * 2 * w->mp, sizeof *w->W);
+    w->cr = rq_malloc_array(n, sizeof *w->cr);
+    w->ci = rq_malloc_array(n, sizeof *w->ci);
+    w->Sr = rq_malloc_array(n * RQ_FRF_NB, sizeof *w->Sr);
+    w->Si = rq_malloc_array(n * RQ_FRF_NB, sizeof *w->Si);
+    w->lr = rq_malloc_array(n, sizeof *w->lr);
+    w->li = rq_malloc_array(n, sizeof *w->li);
+    w->swap = rq_malloc_array(n, sizeof *w->swap);
+    w->Gw = rq_malloc_array((pl->p ? pl->p : 1) * 2 * w->mp, sizeof *w->Gw);
     if (!w->W || !w->cr || !w->ci || !w->Sr || !w->Si || !w->lr || !w->li || !w->swap || !w->Gw) {
         ss_ws_free(w);
         return 0;
@@ -737,8 +729,8 @@ static rq_status mck_first_order(size_t n, size_t m, size_t p, const double *M, 
         rq_lu_free(&lu);
         return e == RQ_LA_NOMEM ? RQ_ERR_NOMEM : RQ_ERR_NUMERIC;
     }
-    double *R = xalloc(n * w, sizeof *R), *A = xalloc(N * N, sizeof *A);
-    double *B = xalloc(N * m, sizeof *B), *C = xalloc(p * N, sizeof *C);
+    double *R = rq_malloc_array(n * w, sizeof *R), *A = rq_malloc_array(N * N, sizeof *A);
+    double *B = rq_malloc_array(N * m, sizeof *B), *C = rq_malloc_array(p * N, sizeof *C);
     rq_status st = RQ_ERR_NOMEM;
     if (!R || !A || !B || !C) goto done;
     for (size_t i = 0; i < n; i++) {
@@ -808,7 +800,7 @@ static rq_status mck_solve(const rq_frf_plan *pl, double omega, rq_cplx *G, size
 {
     size_t n = pl->n, m = pl->m, p = pl->p;
     *rcond = 0.0;
-    rq_cplx *Z = xalloc(n * n, sizeof *Z), *X = xalloc(n * m, sizeof *X);
+    rq_cplx *Z = rq_malloc_array(n * n, sizeof *Z), *X = rq_malloc_array(n * m, sizeof *X);
     rq_status st = RQ_ERR_NOMEM;
     rq_zlu lu;
     memset(&lu, 0, sizeof lu);
@@ -865,9 +857,9 @@ rq_status rq_frf_plan_modal(size_t nm, size_t m, size_t p, const double *f_hz, c
     if (!mat_ok(m, nm, Phi_in, ldi) || !mat_ok(p, nm, Phi_out, ldo)) return RQ_ERR_INPUT;
     rq_frf_plan *pl = plan_new(RQ_FRF_MODAL, nm, m, p, flags);
     if (!pl) return RQ_ERR_NOMEM;
-    pl->w = xalloc(nm, sizeof *pl->w);
-    pl->zeta = xalloc(nm, sizeof *pl->zeta);
-    pl->mu = xalloc(nm, sizeof *pl->mu);
+    pl->w = rq_malloc_array(nm, sizeof *pl->w);
+    pl->zeta = rq_malloc_array(nm, sizeof *pl->zeta);
+    pl->mu = rq_malloc_array(nm, sizeof *pl->mu);
     pl->Phi_in = dup_mat(m, nm, Phi_in, ldi);
     pl->Phi_out = dup_mat(p, nm, Phi_out, ldo);
     if (!pl->w || !pl->zeta || !pl->mu || !pl->Phi_in || !pl->Phi_out) {
@@ -967,35 +959,24 @@ rq_status rq_frf_eval(const rq_frf_plan *plan, double omega, rq_cplx *G, size_t 
 
 typedef struct job {
     const rq_frf_plan *pl;
-    size_t nw, ldg;
+    size_t ldg;
     const double *omega;
     rq_cplx *G;
     double *rcond;
-    atomic_size_t next;
+    ss_ws *ws; /* one per worker */
     atomic_int numeric, nomem;
 } job;
 
-typedef struct worker {
-    job *jb;
-    ss_ws ws;
-    pthread_t tid;
-} worker;
-
-static void *work(void *arg)
+static int work(size_t k, size_t worker, void *ctx)
 {
-    worker *wk = arg;
-    job *jb = wk->jb;
-    size_t blk = jb->ldg * jb->pl->m;
-    for (;;) {
-        size_t k = atomic_fetch_add(&jb->next, 1);
-        if (k >= jb->nw) break;
-        double rc = 0.0;
-        rq_status st = eval_one(jb->pl, &wk->ws, jb->omega[k], jb->G + k * blk, jb->ldg, &rc);
-        if (jb->rcond) jb->rcond[k] = rc;
-        if (st == RQ_ERR_NOMEM) atomic_store(&jb->nomem, 1);
-        else if (st != RQ_OK) atomic_store(&jb->numeric, 1);
-    }
-    return NULL;
+    job *jb = ctx;
+    double rc = 0.0;
+    rq_status st = eval_one(jb->pl, &jb->ws[worker], jb->omega[k], jb->G + k * jb->ldg * jb->pl->m,
+                            jb->ldg, &rc);
+    if (jb->rcond) jb->rcond[k] = rc;
+    if (st == RQ_ERR_NOMEM) atomic_store(&jb->nomem, 1);
+    else if (st != RQ_OK) atomic_store(&jb->numeric, 1);
+    return 0;
 }
 
 rq_status rq_frf_eval_many(const rq_frf_plan *plan, size_t nw, const double *omega, rq_cplx *G,
@@ -1006,44 +987,29 @@ rq_status rq_frf_eval_many(const rq_frf_plan *plan, size_t nw, const double *ome
     if (!omega || (plan->m && plan->p && (!G || ldg < plan->p))) return RQ_ERR_INPUT;
     for (size_t k = 0; k < nw; k++)
         if (!isfinite(omega[k])) return RQ_ERR_INPUT;
-    size_t nt = nthreads > 0 ? (size_t)nthreads : 0;
-    if (nt == 0) {
-        long c = sysconf(_SC_NPROCESSORS_ONLN);
-        nt = c > 0 ? (size_t)c : 1;
-    }
-    if (nt > nw) nt = nw;
-    worker *wk = xalloc(nt, sizeof *wk);
-    if (!wk) return RQ_ERR_NOMEM;
-    memset(wk, 0, nt * sizeof *wk);
+    size_t nt = rq_pool_workers(nthreads, nw);
+    ss_ws *ws = rq_malloc_array(nt, sizeof *ws);
+    if (!ws) return RQ_ERR_NOMEM;
+    memset(ws, 0, nt * sizeof *ws);
     job jb;
     jb.pl = sp;
-    jb.nw = nw;
     jb.ldg = ldg;
     jb.omega = omega;
     jb.G = G;
     jb.rcond = rcond;
-    atomic_init(&jb.next, 0);
+    jb.ws = ws;
     atomic_init(&jb.numeric, 0);
     atomic_init(&jb.nomem, 0);
     rq_status st = RQ_OK;
-    for (size_t t = 0; t < nt; t++) {
-        wk[t].jb = &jb;
-        if (sp->kind == RQ_FRF_SS && !ss_ws_init(&wk[t].ws, sp)) st = RQ_ERR_NOMEM;
-    }
+    for (size_t t = 0; t < nt; t++)
+        if (sp->kind == RQ_FRF_SS && !ss_ws_init(&ws[t], sp)) st = RQ_ERR_NOMEM;
     if (st == RQ_OK) {
-        /* Worker 0 is this thread; a thread that cannot start leaves its share to the others. */
-        size_t started = 1;
-        for (size_t t = 1; t < nt; t++) {
-            if (pthread_create(&wk[t].tid, NULL, work, &wk[t]) != 0) break;
-            started++;
-        }
-        work(&wk[0]);
-        for (size_t t = 1; t < started; t++) pthread_join(wk[t].tid, NULL);
+        rq_pool_run(nw, nt, work, &jb);
         if (atomic_load(&jb.nomem)) st = RQ_ERR_NOMEM;
         else if (atomic_load(&jb.numeric)) st = RQ_ERR_NUMERIC;
     }
-    for (size_t t = 0; t < nt; t++) ss_ws_free(&wk[t].ws);
-    rq_free(wk);
+    for (size_t t = 0; t < nt; t++) ss_ws_free(&ws[t]);
+    rq_free(ws);
     return st;
 }
 
@@ -1061,12 +1027,12 @@ rq_status rq_frf_plan_poles(const rq_frf_plan *plan, size_t *np, double **re, do
     *re = *im = NULL;
     const rq_frf_plan *pl = ss_of(plan);
     size_t n = pl->n, cap = pl->kind == RQ_FRF_SS ? n : 2 * n;
-    double *wr = xalloc(cap, sizeof *wr), *wi = xalloc(cap, sizeof *wi);
+    double *wr = rq_malloc_array(cap, sizeof *wr), *wi = rq_malloc_array(cap, sizeof *wi);
     double *A = NULL, *E = NULL, *beta = NULL;
     rq_status st = RQ_ERR_NOMEM;
     if (!wr || !wi) goto fail;
     if (pl->kind == RQ_FRF_SS) {
-        double *H = xalloc(n * n, sizeof *H);
+        double *H = rq_malloc_array(n * n, sizeof *H);
         if (!H) goto fail;
         for (size_t k = 0; k < n * n; k++) H[k] = -pl->negH[k];
         st = la_status(rq_hess_eig(n, pl->ilo, pl->ihi, H, n, wr, wi));
@@ -1095,9 +1061,9 @@ rq_status rq_frf_plan_poles(const rq_frf_plan *plan, size_t *np, double **re, do
     } else {
         /* lambda [I 0; 0 M] v = [0 I; -K -Cv] v */
         size_t N = 2 * n;
-        A = xalloc(N * N, sizeof *A);
-        E = xalloc(N * N, sizeof *E);
-        beta = xalloc(N, sizeof *beta);
+        A = rq_malloc_array(N * N, sizeof *A);
+        E = rq_malloc_array(N * N, sizeof *E);
+        beta = rq_malloc_array(N, sizeof *beta);
         if (!A || !E || !beta) goto fail;
         memset(A, 0, N * N * sizeof *A);
         memset(E, 0, N * N * sizeof *E);
@@ -1180,7 +1146,7 @@ rq_status rq_frf_pole_report(size_t np, const double *re, const double *im, size
         }
         if (pass == 0) {
             if (cnt == 0) return RQ_OK;
-            out = xalloc(cnt, sizeof *out);
+            out = rq_malloc_array(cnt, sizeof *out);
             if (!out) return RQ_ERR_NOMEM;
         }
     }

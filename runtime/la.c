@@ -49,12 +49,6 @@ static rq_la_err info_err(lapack_int info, rq_la_err positive)
     return info < 0 ? RQ_LA_BADARG : positive;
 }
 
-static void *xmalloc(size_t count, size_t size)
-{
-    if (size && count > ((size_t)-1) / size) return NULL;
-    return rq_malloc(count * size);
-}
-
 /* ---- real LU -------------------------------------------------------------- */
 
 rq_la_err rq_lu_factor(rq_lu *lu, size_t n, const double *A, size_t lda)
@@ -64,10 +58,10 @@ rq_la_err rq_lu_factor(rq_lu *lu, size_t n, const double *A, size_t lda)
     lu->n = n;
     lu->rcond = 1.0;
     if (n == 0) return RQ_LA_OK;
-    lu->a = xmalloc(n * n, sizeof *lu->a);
-    lu->piv = xmalloc(n, sizeof *lu->piv);
-    double *work = xmalloc(4 * n, sizeof *work);
-    lapack_int *iwork = xmalloc(n, sizeof *iwork);
+    lu->a = rq_malloc_array(n * n, sizeof *lu->a);
+    lu->piv = rq_malloc_array(n, sizeof *lu->piv);
+    double *work = rq_malloc_array(4 * n, sizeof *work);
+    lapack_int *iwork = rq_malloc_array(n, sizeof *iwork);
     rq_la_err err = RQ_LA_NOMEM;
     if (!lu->a || !lu->piv || !work || !iwork) goto fail;
     double anorm = 0.0;
@@ -138,10 +132,10 @@ rq_la_err rq_zlu_factor(rq_zlu *lu, size_t n, const rq_cplx *A, size_t lda)
     lu->n = n;
     lu->rcond = 1.0;
     if (n == 0) return RQ_LA_OK;
-    lu->a = xmalloc(n * n, sizeof *lu->a);
-    lu->piv = xmalloc(n, sizeof *lu->piv);
-    rq_cplx *work = xmalloc(2 * n, sizeof *work);
-    double *rwork = xmalloc(2 * n, sizeof *rwork);
+    lu->a = rq_malloc_array(n * n, sizeof *lu->a);
+    lu->piv = rq_malloc_array(n, sizeof *lu->piv);
+    rq_cplx *work = rq_malloc_array(2 * n, sizeof *work);
+    double *rwork = rq_malloc_array(2 * n, sizeof *rwork);
     rq_la_err err = RQ_LA_NOMEM;
     if (!lu->a || !lu->piv || !work || !rwork) goto fail;
     double anorm = 0.0;
@@ -206,7 +200,7 @@ void rq_zlu_free(rq_zlu *lu)
 
 static double *copy_mat(size_t m, size_t n, const double *A, size_t lda)
 {
-    double *c = xmalloc((m * n) > 0 ? m * n : 1, sizeof *c);
+    double *c = rq_malloc_array((m * n) > 0 ? m * n : 1, sizeof *c);
     if (!c) return NULL;
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < m; i++) RQ_IJ(c, m, i, j) = RQ_IJ(A, lda, i, j);
@@ -235,7 +229,7 @@ rq_la_err rq_la_eig(size_t n, const double *A, size_t lda, double *wr, double *w
     if (err == RQ_LA_OK) {
         size_t lwork = (size_t)q;
         if (lwork < 3 * n) lwork = 3 * n;
-        double *work = xmalloc(lwork, sizeof *work);
+        double *work = rq_malloc_array(lwork, sizeof *work);
         if (!work) err = RQ_LA_NOMEM;
         else {
             info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', li(n), a, li(n), wr, wi, &dummy,
@@ -259,7 +253,7 @@ rq_la_err rq_la_syev(size_t n, double *A, size_t lda, double *w)
     if (err != RQ_LA_OK) return err;
     size_t lwork = (size_t)q;
     if (lwork < 3 * n) lwork = 3 * n;
-    double *work = xmalloc(lwork, sizeof *work);
+    double *work = rq_malloc_array(lwork, sizeof *work);
     if (!work) return RQ_LA_NOMEM;
     info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'V', 'L', li(n), A, li(lda), w, work, li(lwork));
     rq_free(work);
@@ -282,7 +276,7 @@ rq_la_err rq_la_svals(size_t m, size_t n, const double *A, size_t lda, double *s
         size_t mn = m < n ? m : n, mx = m < n ? n : m;
         if (lwork < 3 * mn + mx) lwork = 3 * mn + mx;
         if (lwork < 5 * mn) lwork = 5 * mn;
-        double *work = xmalloc(lwork, sizeof *work);
+        double *work = rq_malloc_array(lwork, sizeof *work);
         if (!work) err = RQ_LA_NOMEM;
         else {
             info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'N', li(m), li(n), a, li(m), s,
@@ -315,7 +309,7 @@ rq_la_err rq_la_svd(size_t m, size_t n, const double *A, size_t lda, double *s, 
         size_t mn = m < n ? m : n, mx = m < n ? n : m;
         if (lwork < 3 * mn + mx) lwork = 3 * mn + mx;
         if (lwork < 5 * mn) lwork = 5 * mn;
-        double *work = xmalloc(lwork, sizeof *work);
+        double *work = rq_malloc_array(lwork, sizeof *work);
         if (!work) err = RQ_LA_NOMEM;
         else {
             info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'N', 'A', li(m), li(n), a, li(m), s,

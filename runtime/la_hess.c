@@ -31,13 +31,6 @@ static rq_la_err info_err(lapack_int info, rq_la_err positive)
     return info < 0 ? RQ_LA_BADARG : positive;
 }
 
-static void *xmalloc(size_t count, size_t size)
-{
-    if (size && count > ((size_t)-1) / size) return NULL;
-    size_t bytes = count * size;
-    return rq_malloc(bytes > 0 ? bytes : 1);
-}
-
 static int all_finite(size_t m, size_t n, const double *A, size_t lda)
 {
     for (size_t j = 0; j < n; j++)
@@ -120,7 +113,7 @@ rq_la_err rq_hess_reduce(size_t n, size_t ilo, size_t ihi, double *A, size_t lda
     if ((m && ldb < n) || (p && ldc < p)) return RQ_LA_BADARG;
     if (!all_finite(n, n, A, lda)) return RQ_LA_NOCONV;
     lapack_int lo = li(ilo + 1), hi = li(ihi + 1);
-    double *tau = xmalloc(n, sizeof *tau);
+    double *tau = rq_malloc_array(n, sizeof *tau);
     if (!tau) return RQ_LA_NOMEM;
     double q = 0.0, q1 = 0.0, q2 = 0.0;
     lapack_int info = LAPACKE_dgehrd_work(LAPACK_COL_MAJOR, li(n), lo, hi, A, li(lda), tau, &q, -1);
@@ -140,7 +133,7 @@ rq_la_err rq_hess_reduce(size_t n, size_t ilo, size_t ihi, double *A, size_t lda
         return err;
     }
     size_t lwork = (size_t)fmax(fmax(q, q1), fmax(q2, (double)n));
-    double *work = xmalloc(lwork, sizeof *work);
+    double *work = rq_malloc_array(lwork, sizeof *work);
     if (!work) {
         rq_free(tau);
         return RQ_LA_NOMEM;
@@ -174,7 +167,7 @@ rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t 
     if (n == 0) return RQ_LA_OK;
     if (ilo > ihi || ihi >= n) return RQ_LA_BADARG;
     if (!all_finite(n, n, H, ldh)) return RQ_LA_NOCONV;
-    double *h = xmalloc(n * n, sizeof *h);
+    double *h = rq_malloc_array(n * n, sizeof *h);
     if (!h) return RQ_LA_NOMEM;
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++) h[i + j * n] = i <= j + 1 ? RQ_IJ(H, ldh, i, j) : 0.0;
@@ -185,7 +178,7 @@ rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t 
     rq_la_err err = info_err(info, RQ_LA_NOCONV);
     if (err == RQ_LA_OK) {
         size_t lwork = (size_t)fmax(q, (double)n);
-        double *work = xmalloc(lwork, sizeof *work);
+        double *work = rq_malloc_array(lwork, sizeof *work);
         if (!work) err = RQ_LA_NOMEM;
         else {
             info = LAPACKE_dhseqr_work(LAPACK_COL_MAJOR, 'E', 'N', li(n), lo, hi, h, li(n), wr, wi,
@@ -204,7 +197,7 @@ rq_la_err rq_hess_ggev(size_t n, const double *A, size_t lda, const double *B, s
     if (!fits(n) || (n && (lda < n || ldb < n))) return RQ_LA_BADARG;
     if (n == 0) return RQ_LA_OK;
     if (!all_finite(n, n, A, lda) || !all_finite(n, n, B, ldb)) return RQ_LA_NOCONV;
-    double *a = xmalloc(n * n, sizeof *a), *b = xmalloc(n * n, sizeof *b);
+    double *a = rq_malloc_array(n * n, sizeof *a), *b = rq_malloc_array(n * n, sizeof *b);
     rq_la_err err = RQ_LA_NOMEM;
     if (!a || !b) goto done;
     for (size_t j = 0; j < n; j++)
@@ -218,7 +211,7 @@ rq_la_err rq_hess_ggev(size_t n, const double *A, size_t lda, const double *B, s
     err = info_err(info, RQ_LA_NOCONV);
     if (err != RQ_LA_OK) goto done;
     size_t lwork = (size_t)fmax(q, 8.0 * (double)n);
-    double *work = xmalloc(lwork, sizeof *work);
+    double *work = rq_malloc_array(lwork, sizeof *work);
     if (!work) {
         err = RQ_LA_NOMEM;
         goto done;

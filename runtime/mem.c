@@ -1,30 +1,32 @@
 /*
  * mem.c — allocation wrapper with failure injection, and a bump arena.
- * See mem.h.  Failure injection is process-global and meant for the
- * single-threaded allocation-failure test only.
+ * See mem.h.  Failure injection is process-global test machinery: its
+ * counters are atomic so that threaded code under test stays race-free.
  */
 #include "mem.h"
 
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-static long fail_at;    /* 0: never fail */
-static long alloc_seen; /* allocations since rq_alloc_fail_at */
+static atomic_long fail_at;    /* 0: never fail */
+static atomic_long alloc_seen; /* allocations since rq_alloc_fail_at */
 
 static int should_fail(void)
 {
-    alloc_seen++;
-    return fail_at > 0 && alloc_seen == fail_at;
+    long seen = atomic_fetch_add_explicit(&alloc_seen, 1, memory_order_relaxed) + 1;
+    long at = atomic_load_explicit(&fail_at, memory_order_relaxed);
+    return at > 0 && seen == at;
 }
 
 void rq_alloc_fail_at(long n)
 {
-    fail_at = n;
-    alloc_seen = 0;
+    atomic_store(&alloc_seen, 0);
+    atomic_store(&fail_at, n);
 }
 
-long rq_alloc_count(void) { return alloc_seen; }
+long rq_alloc_count(void) { return atomic_load(&alloc_seen); }
 
 void *rq_malloc(size_t n)
 {
@@ -45,6 +47,12 @@ void *rq_realloc(void *p, size_t n)
 }
 
 void rq_free(void *p) { free(p); }
+
+void *rq_malloc_array(size_t count, size_t size)
+{
+    if (size && count > SIZE_MAX / size) return NULL;
+    return rq_malloc(count * size);
+}
 
 char *rq_strdup(const char *s)
 {

@@ -18,10 +18,16 @@ void rq_free(void *p);
 /* A rq_malloc'ed copy of a NUL-terminated string (NULL for NULL or on
  * out-of-memory). */
 char *rq_strdup(const char *s);
+/* rq_malloc of count * size bytes (at least 1), NULL on out-of-memory or
+ * when the product does not fit in a size_t.  The one checked array
+ * allocation: every module sizes its arrays through it. */
+void *rq_malloc_array(size_t count, size_t size);
 
 /* Make the n-th allocation from now fail (n >= 1); 0 disables injection.
  * rq_alloc_count() counts allocations attempted since the last call to
- * rq_alloc_fail_at. */
+ * rq_alloc_fail_at.  Both counters are atomic, so allocations from worker
+ * threads are counted safely (the N-th is the N-th in whatever order the
+ * threads reach the allocator). */
 void rq_alloc_fail_at(long n);
 long rq_alloc_count(void);
 

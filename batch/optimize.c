@@ -21,6 +21,7 @@
 #include <errno.h>
 #include <math.h>
 #include <nlopt.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -40,6 +41,8 @@ typedef struct optx {
     double *vals;         /* nover x np */
     double *fj;           /* per over point */
     int evals, points, failed, nfailed, first_failed;
+    size_t fail_j;        /* the lowest failing over point of this evaluation */
+    pthread_mutex_t mu;   /* failed, fail_j, msg while the points run */
     nlopt_opt opt;
     char msg[1024];
     size_t nhist, cap;
@@ -53,9 +56,15 @@ static void eval_over(size_t j, void *ctx)
     rq_pt_record rec;
     rq_point_eval(c->b, c->np, c->param, v, &rec);
     c->fj[j] = rq_metric_value(&c->b->objective, &rec);
-    if (!rec.ok && !c->failed) {
-        c->failed = 1;
-        snprintf(c->msg, sizeof c->msg, "%s", rec.message ? rec.message : "a point failed");
+    if (!rec.ok) {
+        /* the lowest failing point names the failure, whatever the threads' order */
+        pthread_mutex_lock(&c->mu);
+        if (!c->failed || j < c->fail_j) {
+            c->failed = 1;
+            c->fail_j = j;
+            snprintf(c->msg, sizeof c->msg, "%s", rec.message ? rec.message : "a point failed");
+        }
+        pthread_mutex_unlock(&c->mu);
     }
     rq_pt_record_clear(&rec);
 }
@@ -224,6 +233,7 @@ rq_status rq_optimize_run(const rq_batch *b, const char *dir, const rq_batch_opt
     c.param = rq_calloc(c.np + 1, sizeof *c.param);
     c.vals = rq_calloc(nover * c.np + 1, sizeof *c.vals);
     c.fj = rq_calloc(nover + 1, sizeof *c.fj);
+    pthread_mutex_init(&c.mu, NULL);
     double x[RQ_OPT_MAX_VARS];
     nlopt_opt opt = NULL;
     rq_status rc = RQ_ERR_NOMEM;
@@ -288,6 +298,7 @@ done:
     clock_gettime(CLOCK_MONOTONIC, &t1);
     rep->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     nlopt_destroy(opt);
+    pthread_mutex_destroy(&c.mu);
     rq_free(pdir);
     rq_free(c.param);
     rq_free(c.vals);

@@ -38,6 +38,7 @@
 #include "front.h"
 #include "jsonw.h"
 #include "mem.h"
+#include "pool.h"
 #include "la_hess.h"
 #include "sweep.h"
 
@@ -666,40 +667,22 @@ done:
 /* ---- threads ------------------------------------------------------------------------ */
 
 typedef struct pfor {
-    atomic_size_t next;
-    size_t n;
     void (*fn)(size_t, void *);
     void *ctx;
 } pfor;
 
-static void *pfor_main(void *arg)
+static int pfor_task(size_t i, size_t worker, void *ctx)
 {
-    pfor *p = arg;
-    for (;;) {
-        size_t i = atomic_fetch_add(&p->next, 1);
-        if (i >= p->n) return NULL;
-        p->fn(i, p->ctx);
-    }
+    pfor *p = ctx;
+    (void)worker;
+    p->fn(i, p->ctx);
+    return 0;
 }
 
 void rq_parallel_for(size_t n, int nthreads, void (*fn)(size_t i, void *ctx), void *ctx)
 {
-    if (nthreads <= 0) {
-        long nc = sysconf(_SC_NPROCESSORS_ONLN);
-        nthreads = nc > 0 ? (int)nc : 1;
-    }
-    if ((size_t)nthreads > n) nthreads = (int)n;
-    pfor p;
-    atomic_init(&p.next, 0);
-    p.n = n;
-    p.fn = fn;
-    p.ctx = ctx;
-    pthread_t th[64];
-    int started = 0;
-    for (int t = 1; t < nthreads && t < 64; t++)
-        if (pthread_create(&th[started], NULL, pfor_main, &p) == 0) started++;
-    pfor_main(&p);
-    for (int t = 0; t < started; t++) pthread_join(th[t], NULL);
+    pfor p = {fn, ctx};
+    rq_pool_run(n, rq_pool_workers(nthreads, n), pfor_task, &p);
 }
 
 /* ---- the manifest and the assembled outputs -------------------------------------------- */
