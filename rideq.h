@@ -51,6 +51,18 @@ RQ_API const char *rq_version(void);
 RQ_API int rq_version_number(void);
 RQ_API const char *rq_status_string(rq_status st);
 
+/* The one process-wide setting rideq has, and no library call changes it
+ * behind the caller's back: the number of threads the BLAS (OpenBLAS) uses
+ * for its own parallelism.  Set it to n >= 1 (n < 1 leaves it) and get the
+ * previous value (0 when the BLAS cannot tell).  rideq runs its frequency
+ * loops, seating enumerations and sweep points on threads of its own; with
+ * a multi-threaded BLAS inside them the cores are oversubscribed and the
+ * dense factorisations split their work differently, which moves the last
+ * digits of results with the machine's core count.  For results that are
+ * the same bytes on every machine, call rq_blas_set_threads(1) once before
+ * using rideq (the rideq command does, at start). */
+RQ_API int rq_blas_set_threads(int n);
+
 /* ---- writing outputs (runtime/jsonw.c, runtime/atomic.c) ---------------- */
 
 /* A streaming JSON writer, the one every rideq output goes through: numbers
@@ -124,9 +136,7 @@ typedef enum rq_limit {
     RQ_LIMIT_ELEMENTS,     /* elements of one network */
     RQ_LIMIT_DOFS,         /* degrees of freedom of one network (dense lowering) */
     RQ_LIMIT_STATES,       /* states of one plant */
-    RQ_LIMIT_MATRIX_ENTRIES, /* rows x columns of a matrix read from a file
-                              * (process-wide: setting it on any session sets it
-                              * for every reader) */
+    RQ_LIMIT_MATRIX_ENTRIES, /* rows x columns of a matrix read from a file */
     RQ_LIMIT_CSV_ROWS,     /* data rows of a CSV file (rideq iso rate) */
     RQ_LIMIT_CSV_COLS,     /* columns of a CSV file */
     RQ_LIMIT_COUNT
@@ -154,7 +164,7 @@ RQ_API void rq_session_report(rq_session *s, const char *fmt, ...) __attribute__
  * check`).  Returns RQ_OK or RQ_ERR_INPUT with diagnostics on s. */
 RQ_API rq_status rq_check_file(rq_session *s, const char *path);
 
-/* ---- networks (compiler/elaborate.c, compiler/lower.c) ----------------- */
+/* ---- networks (compiler/elaborate.c, lower.c; runtime/network.c) ------ */
 /*
  * A compiled `kind: network` (mass–spring–damper–inerter graph, 1-D or 3-D;
  * docs/networks.md).  Its DOFs are the node DOFs the elements act on; port
@@ -547,7 +557,7 @@ RQ_API rq_status rq_iso_rate_harmonic(size_t naxes, const rq_iso_harmonic_axis *
                                const double *freq_hz, double exposure_s, double tau_s,
                                rq_iso_harmonic_result *out);
 
-/* ---- rating measured data from CSV (runtime/iso_csv.c) ---- */
+/* ---- rating measured data from CSV (compiler/iso_csv.c) ---- */
 #define RQ_ISO_MAX_CHANNELS 6
 #define RQ_ISO_MAX_WARNINGS 16
 #define RQ_ISO_NAME_MAX 64
@@ -617,7 +627,7 @@ typedef struct rq_iso_report {
 RQ_API rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_request *req,
                           rq_iso_report *rep);
 
-/* ---- studies (compiler/studyc.c, runtime/couple.c, runtime/run.c) ------ */
+/* ---- studies (compiler/study.c, plantc.c; runtime/couple.c, run.c) ---- */
 /*
  * A study (kind: study) names a plant, its loads, a seat map and
  * configurations of devices; rideq couples every network to the plant on the
@@ -722,7 +732,7 @@ RQ_API rq_status rq_results_write_partial(const rq_results *r, const char *dir);
 RQ_API void rq_results_print_table(const rq_results *r, FILE *out);
 RQ_API void rq_results_print_json(const rq_results *r, FILE *out);
 
-/* ---- batch (compiler/batch.c, runtime/sweep.c) ---- */
+/* ---- batch (batch/batch.c, sweep.c, optimize.c; compiler/override.c) ---- */
 /*
  * Sweeps, occupant populations and absorber tuning over a study
  * (docs/batch.md), sharded over many machines and merged (docs/cluster.md).

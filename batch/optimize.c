@@ -218,7 +218,6 @@ rq_status rq_optimize_run(const rq_batch *b, const char *dir, const rq_batch_opt
     if (errlen) err[0] = '\0';
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    rq_batch_single_thread_blas();
     if (!b->has_optimize) {
         snprintf(err, errlen, "the study has no optimize: section");
         return RQ_ERR_INPUT;

@@ -205,11 +205,34 @@ rq_status rq_optimize_report_write(const rq_batch *b, size_t nhist, const double
                                    const double *xopt, double fopt, const char *stop, int evals, const char *dir,
                                    char *err, size_t errlen);
 
-/* Set the BLAS to one thread for the whole process (batch runs parallelise
- * over points, and their results must not depend on the core count). */
-void rq_batch_single_thread_blas(void);
-
-/* Run fn(i, ctx) for i in [0, n) on nthreads threads (0: all cores). */
+/* Run fn(i, ctx) for i in [0, n) on nthreads threads (0: all cores), on
+ * the shared pool (runtime/pool.h). */
 void rq_parallel_for(size_t n, int nthreads, void (*fn)(size_t i, void *ctx), void *ctx);
+
+/* ---- shared by the files of batch/ ------------------------------------------ */
+
+/* "a/b", rq_malloc'ed (NULL on out-of-memory). */
+char *rq_path_cat(const char *a, const char *b);
+/* DIR/points/HASH.json, rq_malloc'ed. */
+char *rq_point_path(const char *dir, const char *hash);
+/* The number a JSON scalar node read back holds (NaN when it is not one). */
+struct rq_node;
+double rq_node_number(const struct rq_node *n);
+
+/* What the assembly needs, read back from manifest.json (manifest.c). */
+typedef struct rq_manifest {
+    rq_batch b;          /* names, kind, columns, percentiles, points */
+    char (*hash)[33];
+} rq_manifest;
+/* Write DIR/manifest.json for b and its point hashes; 0 or -1 (errno). */
+int rq_manifest_write(const rq_batch *b, const char *dir, char (*hash)[33]);
+/* Read it back into m (owned; rq_manifest_clear frees); 0, or -1 with a
+ * message in err. */
+int rq_manifest_read(const char *dir, rq_manifest *m, char *err, size_t errlen);
+void rq_manifest_clear(rq_manifest *m);
+/* Assemble the output files of dir (sweep or population tables, their
+ * JSON, and the report unless report == 0) from its manifest and point
+ * files; 0, or -1 with a message in err; counts in rep. */
+int rq_batch_assemble(const char *dir, int report, rq_batch_report *rep, char *err, size_t errlen);
 
 #endif

@@ -104,7 +104,7 @@ static double zgemm_rate(int threads)
         a[k] = CMPLX(urand(), urand());
         b[k] = CMPLX(urand(), urand());
     }
-    int old = rq_hess_blas_threads(threads);
+    int old = rq_blas_set_threads(threads);
     rq_la_zgemm('N', 'N', s, s, s, 1.0, a, s, b, s, 0.0, c, s);
     double best = 0.0; /* best of three: the rate the machine can reach */
     for (int trial = 0; trial < 3; trial++) {
@@ -116,7 +116,7 @@ static double zgemm_rate(int threads)
         } while ((t = now() - t0) < 0.2);
         best = fmax(best, (double)reps * (double)(s * s * s) / t);
     }
-    if (old > 0) rq_hess_blas_threads(old);
+    if (old > 0) rq_blas_set_threads(old);
     free(a);
     free(b);
     free(c);

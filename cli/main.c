@@ -6,6 +6,9 @@
  */
 #include <stdio.h>
 #include <string.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cli.h"
 
@@ -38,8 +41,24 @@ static void help(FILE *out)
                  "Exit status: 0 ok, 1 numerical or run failure, 2 bad input or usage.\n");
 }
 
+/* The process is the command's, so the command (not the library) sets what
+ * is process-wide: the BLAS on one thread, so that results are the same
+ * bytes on every core count (rq_blas_set_threads in rideq.h), and glibc's
+ * heap trim threshold raised: every sweep point builds and frees a session
+ * arena, and with the default (128 KiB) each free handed the heap top back
+ * to the kernel and the next point faulted it in again — half of a small
+ * point's time went to brk and page faults. */
+static void configure_process(void)
+{
+    rq_blas_set_threads(1);
+#ifdef M_TRIM_THRESHOLD
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
+
 int main(int argc, char **argv)
 {
+    configure_process();
     if (argc < 2) {
         fprintf(stderr, "rideq: no command given\n%s\n", usage);
         return 2;

@@ -1,6 +1,6 @@
 /*
  * elaborate.c — a `kind: network` document -> DOF graph -> assembled M, C, K
- * (DESIGN.md §2–3, docs/networks.md).
+ * (docs/networks.md).
  *
  * Phases, each run only when the previous ones reported no error:
  *   nodes and ports   declarations, positions, masses, port DOFs

@@ -16,7 +16,6 @@
 #include <string.h>
 
 const char *const rq_dof_comp_names[RQ_DOF_NCOMP] = {"x", "y", "z", "rx", "ry", "rz"};
-const char *const rq_quantity_names[4] = {"displacement", "velocity", "acceleration", "force"};
 
 int rq_dof_comp_index(const char *name)
 {

@@ -168,7 +168,7 @@ int rq_scope_eval_all(rq_session *s, rq_scope *scope);
 /* Path of `rel` relative to the directory of `base` (arena string). */
 const char *rq_path_join(rq_session *s, const char *base, const char *rel);
 
-/* ---- parameter overrides (batch.c; docs/batch.md) ---------------------- */
+/* ---- parameter overrides (override.c; docs/batch.md) ---------------------- */
 
 /* Replace param `name` of sc by value (a number node owned by the arena);
  * -1 when sc has no such param.  names[] gets up to max param names (for

@@ -106,23 +106,8 @@ static long drives_of(const rq_plant *p, size_t nd, const char *const *drive, si
 
 static const char *const qname[3] = {"displacement", "velocity", "acceleration"};
 
-static rq_status model_frf(rq_session *s, const char *path, const char *config, size_t ndrive,
-                           const char *const *drive, size_t nf, const double *f_hz, rq_frf_table **out, char *err,
-                           size_t errlen);
-
-/* BLAS single-threaded for the call, as in rq_study_run (runtime/run.c). */
 rq_status rq_model_frf(rq_session *s, const char *path, const char *config, size_t ndrive, const char *const *drive,
                        size_t nf, const double *f_hz, rq_frf_table **out, char *err, size_t errlen)
-{
-    int blas = rq_hess_blas_threads(1);
-    rq_status rc = model_frf(s, path, config, ndrive, drive, nf, f_hz, out, err, errlen);
-    if (blas > 0) rq_hess_blas_threads(blas);
-    return rc;
-}
-
-static rq_status model_frf(rq_session *s, const char *path, const char *config, size_t ndrive,
-                           const char *const *drive, size_t nf, const double *f_hz, rq_frf_table **out, char *err,
-                           size_t errlen)
 {
     *out = NULL;
     err[0] = '\0';

@@ -17,6 +17,7 @@
 #include <stddef.h>
 
 #include "la.h"
+#include "network.h"
 #include "rideq.h"
 
 /* ---- DOFs ------------------------------------------------------------------ */
@@ -69,8 +70,6 @@ rq_beam_err rq_beam_matrices(const double xa[3], const double xb[3], const doubl
 
 /* ---- the assembled network (input of lower.c) --------------------------------------- */
 
-typedef enum rq_quantity { RQ_Q_DISP, RQ_Q_VEL, RQ_Q_ACC, RQ_Q_FORCE } rq_quantity;
-extern const char *const rq_quantity_names[4]; /* "displacement" ... "force" */
 
 /* A declared output: quantity of DOF dof (for RQ_Q_FORCE, dof is a port
  * DOF and the output is the force the host applies there). */
@@ -133,9 +132,5 @@ rq_network *rq_net_compile_doc(rq_session *s, const struct rq_doc *doc);
 #define RQ_NET_NULL_SV_REL   1e-12  /* scaled static stiffness: null singular values */
 #define RQ_NET_MASS_REL      1e-12  /* eigenvalues of mass/damping blocks treated as zero */
 
-/* The assembled M, C, K of a compiled network (n-by-n, ld n, borrowed);
- * returns n.  Used to compose seats with occupants and to take a network
- * as a structural plant (compose.c, plantc.c). */
-size_t rq_net_matrices(const rq_network *net, const double **M, const double **C, const double **K);
 
 #endif

@@ -31,6 +31,13 @@
 #include "studyc.h"
 
 /* A matrix field: file name (by extension) or inline rows. */
+/* The session's matrix-entries limit, for the readers. */
+static size_t mat_limit(const rq_session *s)
+{
+    long long v = rq_session_limit(s, RQ_LIMIT_MATRIX_ENTRIES);
+    return v > 0 ? (size_t)v : 0;
+}
+
 static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const char *what, rq_matrix *m)
 {
     memset(m, 0, sizeof *m);
@@ -56,8 +63,8 @@ static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const
     rq_read_err e = {0, 0, ""};
     size_t len = strlen(path);
     int rc;
-    if (len > 4 && !strcmp(path + len - 4, ".mtx")) rc = rq_matrix_read_mtx(path, m, &e);
-    else if (len > 4 && !strcmp(path + len - 4, ".csv")) rc = rq_matrix_read_csv(path, m, &e);
+    if (len > 4 && !strcmp(path + len - 4, ".mtx")) rc = rq_matrix_read_mtx(path, mat_limit(s), m, &e);
+    else if (len > 4 && !strcmp(path + len - 4, ".csv")) rc = rq_matrix_read_csv(path, mat_limit(s), m, &e);
     else {
         rq_error(s, n->span, "file-kind", "%s: expected a .mtx or .csv file (or a MAT-file through 'mat:'), got '%s'",
                  what, n->text);
@@ -120,7 +127,7 @@ int rq_plant_ss_read(rq_session *s, const rq_doc *doc, const rq_node *src, rq_ma
         for (int k = 0; k < 4; k++) {
             const rq_node *vn = rq_map_get(vars, names[k]);
             rq_read_err e = {0, 0, ""};
-            if (rq_matrix_read_mat(path, vn ? vn->text : names[k], &m[k], &e) != 0) {
+            if (rq_matrix_read_mat(path, vn ? vn->text : names[k], mat_limit(s), &m[k], &e) != 0) {
                 if (k == 3 && !vn && strstr(e.msg, "no variable")) continue; /* D optional */
                 rq_error(s, (vn ? vn : mat)->span, "matrix", "%s", e.msg);
                 return -1;
@@ -459,19 +466,8 @@ rq_status rq_plant_load(rq_session *s, const char *path, rq_span from, rq_plant 
     return rq_plant_from_doc(s, doc, out);
 }
 
-static rq_status plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out);
 
-/* Single-threaded BLAS while the plant is built (modal damping uses dsyev
- * and dgemm), so that its matrices do not depend on the core count. */
 rq_status rq_plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out)
-{
-    int blas = rq_hess_blas_threads(1);
-    rq_status rc = plant_from_doc(s, doc, out);
-    if (blas > 0) rq_hess_blas_threads(blas);
-    return rc;
-}
-
-static rq_status plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out)
 {
     *out = NULL;
     rq_plant *p = rq_calloc(1, sizeof *p);

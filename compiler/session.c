@@ -31,7 +31,7 @@ rq_session *rq_session_new(void)
     s->limit[RQ_LIMIT_ELEMENTS] = RQ_DEFAULT_MAX_ELEMENTS;
     s->limit[RQ_LIMIT_DOFS] = RQ_DEFAULT_MAX_DOFS;
     s->limit[RQ_LIMIT_STATES] = RQ_DEFAULT_MAX_STATES;
-    s->limit[RQ_LIMIT_MATRIX_ENTRIES] = (long long)rq_matrix_max_entries();
+    s->limit[RQ_LIMIT_MATRIX_ENTRIES] = (long long)RQ_MATRIX_MAX_ENTRIES;
     s->limit[RQ_LIMIT_CSV_ROWS] = RQ_DEFAULT_MAX_CSV_ROWS;
     s->limit[RQ_LIMIT_CSV_COLS] = RQ_DEFAULT_MAX_CSV_COLS;
     return s;
@@ -49,8 +49,6 @@ rq_status rq_session_set_limit(rq_session *s, rq_limit which, long long value)
 {
     if ((int)which < 0 || which >= RQ_LIMIT_COUNT || value <= 0) return RQ_ERR_INPUT;
     s->limit[which] = value;
-    /* the matrix readers take no session: their bound is process-wide */
-    if (which == RQ_LIMIT_MATRIX_ENTRIES) rq_matrix_set_max_entries((size_t)value);
     return RQ_OK;
 }
 

@@ -2,7 +2,7 @@
  * study.c — elaborate a `kind: study` with its plant, loads and seat map
  * into a runtime study (runtime/study.h).
  *
- *   plant     compiler/plant.c
+ *   plant     compiler/plantc.c
  *   loads     harmonics: frequency, complex amplitude per plant input
  *   seatmap   seats -> seat network (+ occupant network composed onto the
  *             seat's surface node) attached at the seat's floor channels
@@ -28,41 +28,6 @@ static int nomem(rq_session *s)
 {
     s->oom = 1;
     return -1;
-}
-
-static void attach_free(rq_rt_attach *a)
-{
-    rq_free(a->name);
-    rq_network_free(a->net);
-    rq_free(a->chan);
-    rq_free(a->pout);
-    memset(a, 0, sizeof *a);
-}
-
-void rq_rt_study_free(rq_rt_study *st)
-{
-    if (!st) return;
-    rq_free(st->name);
-    rq_plant_free(st->plant);
-    for (size_t h = 0; h < st->nh; h++) {
-        rq_free(st->h[h].in);
-        rq_free(st->h[h].amp);
-    }
-    rq_free(st->h);
-    for (size_t s = 0; s < st->nseats; s++) {
-        rq_free(st->seat[s].name);
-        attach_free(&st->seat[s].empty.at);
-        attach_free(&st->seat[s].occupied.at);
-    }
-    rq_free(st->seat);
-    for (size_t c = 0; c < st->nconf; c++) {
-        rq_free(st->conf[c].name);
-        for (size_t d = 0; d < st->conf[c].ndev; d++) attach_free(&st->conf[c].dev[d]);
-        rq_free(st->conf[c].dev);
-    }
-    rq_free(st->conf);
-    rq_free(st->eval_occ);
-    rq_free(st);
 }
 
 /* "did you mean" over the plant's input (or output) names */

@@ -1944,10 +1944,8 @@ rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o_in, rq_
         if (want[c]) ov->conf[k++] = c;
     ov->exhaustive = method == RQ_OVERALL_EXHAUSTIVE;
     /* The fresh solves are small (the interface size) and run on our own
-     * threads: the BLAS's threads would only spin beside them. */
-    int blas = rq_hess_blas_threads(1);
+     * threads: run the BLAS single-threaded (rq_blas_set_threads). */
     rc = ov->exhaustive ? run_exhaustive(p, o, ov, err, errlen) : run_search(p, o, ov, err, errlen);
-    if (blas > 0) rq_hess_blas_threads(blas);
     if (rc != RQ_OK) goto done;
     ov->stats.seconds = now_s() - t0;
     ov->stats.setup_seconds = t1 - t0;
@@ -2106,7 +2104,6 @@ rq_status rq_overall_time_fresh(const rq_study *st, const rq_interface *ifc, siz
     have_w = 1;
     if (sbuf_init(p, p->mcols, &b) != 0) goto done;
     uint64_t rng = seed;
-    int blas = rq_hess_blas_threads(1);
     double t0 = now_s();
     for (size_t k = 0; k < n; k++) {
         size_t np = p->npass ? (size_t)(splitmix(&rng) % (uint64_t)(p->npass + 1)) : 0;
@@ -2115,7 +2112,6 @@ rq_status rq_overall_time_fresh(const rq_study *st, const rq_interface *ifc, siz
         *checksum += rate_pi(p, &b.s, occ);
     }
     double t = now_s() - t0;
-    if (blas > 0) rq_hess_blas_threads(blas);
     if (rc == RQ_ERR_NOMEM) goto done;
     if (rc == RQ_OK || n == 0) {
         rc = RQ_OK;

@@ -9,7 +9,7 @@
  */
 #include "export.h"
 #include "atomic.h"
-#include "matread.h"
+#include "matrix.h"
 #include "mem.h"
 
 #include <errno.h>

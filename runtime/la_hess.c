@@ -10,6 +10,7 @@
  * algorithm for a real pencil (dggev).
  */
 #include "la_hess.h"
+#include "rideq.h"
 #include "mem.h"
 
 #include <limits.h>
@@ -226,7 +227,7 @@ done:
     return err;
 }
 
-int rq_hess_blas_threads(int n)
+int rq_blas_set_threads(int n)
 {
 #ifdef OPENBLAS_VERSION
     int old = openblas_get_num_threads();

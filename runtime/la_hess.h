@@ -52,9 +52,4 @@ rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t 
 rq_la_err rq_hess_ggev(size_t n, const double *A, size_t lda, const double *B, size_t ldb,
                        double *alphar, double *alphai, double *beta);
 
-/* Set the number of threads the BLAS uses for its own parallelism (n >= 1)
- * and return the previous number (0 when the BLAS cannot tell).  A global
- * setting, meant for benchmarks that measure single-threaded rates. */
-int rq_hess_blas_threads(int n);
-
 #endif

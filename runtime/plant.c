@@ -139,14 +139,9 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
         st = RQ_ERR_NOMEM;
         goto done;
     }
-    /* The frequencies run on threads of their own; OpenBLAS's threaded
-     * zgetrf (the structural path) was measured to move the example's
-     * responses by 5e-7 relative against its single-threaded result, which
-     * the independent Hessenberg route reproduces to 5e-12: keep BLAS on one
-     * thread here so that results do not depend on the core count. */
-    int blas = rq_hess_blas_threads(1);
+    /* The frequencies run on threads of their own (the BLAS should run
+     * single-threaded: rq_blas_set_threads in rideq.h says why). */
     st = rq_frf_eval_many(plan, nw, omega, G, ld, nthreads, rc);
-    if (blas > 0) rq_hess_blas_threads(blas);
     for (size_t k = 0; k < nw; k++) {
         if (rcond_min && (k == 0 || rc[k] < *rcond_min)) *rcond_min = rc[k];
         if (st != RQ_OK && bad && rc[k] < RQ_FRF_RCOND_MIN) *bad = k;

@@ -2014,17 +2014,14 @@ rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const
 
     gather_warnings(&R);
     if ((rc = plant_modes(&R)) != RQ_OK) goto nomem;
-    /* Hundreds of small solves: the BLAS's own threads only contend with
-     * ours (ten times slower on two cores), so it runs single-threaded here,
-     * as in the enumeration (runtime/enumerate.c). */
-    int blas = rq_hess_blas_threads(1);
+    /* Hundreds of small solves on threads of our own: with a threaded BLAS
+     * they were ten times slower on two cores (rq_blas_set_threads). */
     char ferr[256];
     rc = rq_report_frf_compute(r, R.o.frf_points ? R.o.frf_points : DEFAULT_POINTS, R.o.frf_from_hz, R.o.frf_to_hz,
                                R.o.nthreads, &R.frf, ferr, sizeof ferr);
     R.has_frf = rc == RQ_OK;
     rq_status rd = RQ_OK;
     if (rc != RQ_ERR_NOMEM && R.ov) rd = compute_dists(&R);
-    if (blas > 0) rq_hess_blas_threads(blas);
     if (rc == RQ_ERR_NOMEM || rd == RQ_ERR_NOMEM) goto nomem;
     if (!R.has_frf) warn(&R, "frequency responses not drawn: %s", ferr);
     if ((rc = rd) != RQ_OK) goto fail;

@@ -57,6 +57,44 @@ done:
 
 /* ---- running a study ---------------------------------------------------- */
 
+static void attach_free(rq_rt_attach *a)
+{
+    rq_free(a->name);
+    rq_network_free(a->net);
+    rq_free(a->chan);
+    rq_free(a->pout);
+    memset(a, 0, sizeof *a);
+}
+
+/* The study owns its plant, networks and names (runtime/study.h). */
+void rq_rt_study_free(rq_rt_study *st)
+{
+    if (!st) return;
+    rq_free(st->name);
+    rq_plant_free(st->plant);
+    for (size_t h = 0; h < st->nh; h++) {
+        rq_free(st->h[h].in);
+        rq_free(st->h[h].amp);
+    }
+    rq_free(st->h);
+    for (size_t s = 0; s < st->nseats; s++) {
+        rq_free(st->seat[s].name);
+        attach_free(&st->seat[s].empty.at);
+        attach_free(&st->seat[s].occupied.at);
+    }
+    rq_free(st->seat);
+    for (size_t c = 0; c < st->nconf; c++) {
+        rq_free(st->conf[c].name);
+        for (size_t d = 0; d < st->conf[c].ndev; d++) attach_free(&st->conf[c].dev[d]);
+        rq_free(st->conf[c].dev);
+    }
+    rq_free(st->conf);
+    rq_free(st->eval_occ);
+    rq_free(st);
+}
+
+void rq_study_free(rq_study *st) { rq_rt_study_free(st); }
+
 void rq_run_options_init(rq_run_options *o)
 {
     memset(o, 0, sizeof *o);
@@ -71,7 +109,6 @@ const char *rq_study_config_name(const rq_study *st, size_t c) { return c < st->
 size_t rq_study_baseline(const rq_study *st) { return st->baseline; }
 size_t rq_study_harmonic_count(const rq_study *st) { return st->nh; }
 double rq_study_harmonic_hz(const rq_study *st, size_t h) { return h < st->nh ? st->h[h].f_hz : 0.0; }
-void rq_study_free(rq_study *st) { rq_rt_study_free(st); }
 int rq_study_wants_overall(const rq_study *st) { return st->eval_overall; }
 
 long rq_study_find_seat(const rq_study *st, const char *name)
@@ -142,21 +179,7 @@ done:
     return rc;
 }
 
-static rq_status study_run(const rq_study *st, const rq_run_options *o, rq_results **out, char *err, size_t errlen);
-
-/* Results must not depend on the machine's core count: the frequency loop
- * is parallel over threads of its own, and a multi-threaded BLAS would split
- * the dense factorisations differently (the last digits would move), so the
- * BLAS runs single-threaded for the duration of a run. */
 rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results **out, char *err, size_t errlen)
-{
-    int blas = rq_hess_blas_threads(1);
-    rq_status rc = study_run(st, o, out, err, errlen);
-    if (blas > 0) rq_hess_blas_threads(blas);
-    return rc;
-}
-
-static rq_status study_run(const rq_study *st, const rq_run_options *o, rq_results **out, char *err, size_t errlen)
 {
     rq_run_options dflt;
     if (!o) {

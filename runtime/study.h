@@ -124,7 +124,7 @@ struct rq_interface {
 rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **out, char *err, size_t errlen);
 void rq_interface_free(rq_interface *ifc);
 
-/* Coupled response through the interface (paper Eq. 5; DESIGN §4):
+/* Coupled response through the interface (paper Eq. 5; docs/theory.md):
  * u_P = (I + H_PP Z_PP)^-1 H_PL f_L,  y_S = H_SL f_L - H_SP Z_PP u_P.
  * acc must hold nseats*3*nh values.  RQ_ERR_NUMERIC with a message in err
  * when the interface system is singular at some harmonic. */

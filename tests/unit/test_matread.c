@@ -21,6 +21,24 @@
 #include "matread.h"
 #include "mem.h"
 
+/* The entry limit the readers get (0: the default), as a session passes
+ * its matrix-entries limit; set_limit returns the previous one. */
+static size_t test_limit;
+static size_t set_limit(size_t n)
+{
+    size_t old = test_limit;
+    test_limit = n;
+    return old;
+}
+static rq_status read_mtx(const char *path, rq_matrix *out, rq_read_err *err)
+{
+    return rq_matrix_read_mtx(path, test_limit, out, err);
+}
+static rq_status read_csv(const char *path, rq_matrix *out, rq_read_err *err)
+{
+    return rq_matrix_read_csv(path, test_limit, out, err);
+}
+
 static char dir[64];
 static char pathbuf[200];
 
@@ -117,7 +135,7 @@ static void test_mtx_roundtrip(void **state)
     rq_matrix a = sample(7, 5, 0.3);
     const char *p = tpath("a.mtx");
     assert_int_equal(rq_matrix_write_mtx(p, &a, "written by test_matread\nsecond line"), RQ_OK);
-    rq_matrix b = read_ok(rq_matrix_read_mtx, p);
+    rq_matrix b = read_ok(read_mtx, p);
     assert_int_equal(b.rows, 7);
     assert_int_equal(b.cols, 5);
     assert_memory_equal(a.v, b.v, 35 * sizeof(double)); /* bits, including -0 and subnormals */
@@ -141,7 +159,7 @@ static void test_mat_roundtrip(void **state)
         for (int k = 2; k >= 0; k--) {
             rq_matrix r;
             rq_read_err e;
-            rq_status st = rq_matrix_read_mat(p, names[k], &r, &e);
+            rq_status st = rq_matrix_read_mat(p, names[k], test_limit, &r, &e);
             if (st != RQ_OK) print_error("%s\n", e.msg);
             assert_int_equal(st, RQ_OK);
             assert_int_equal(r.rows, m[k].rows);
@@ -152,7 +170,7 @@ static void test_mat_roundtrip(void **state)
         /* missing variable: the message lists what is there */
         rq_matrix r;
         rq_read_err e;
-        assert_int_equal(rq_matrix_read_mat(p, "K", &r, &e), RQ_ERR_INPUT);
+        assert_int_equal(rq_matrix_read_mat(p, "K", test_limit, &r, &e), RQ_ERR_INPUT);
         char want[400];
         snprintf(want, sizeof want, "no variable 'K' in '%s' (variables: A, B, Cmat_2)", p);
         assert_string_equal(e.msg, want);
@@ -195,32 +213,32 @@ static void mat_classes(int v73)
     Mat_Close(mat);
     rq_matrix m;
     rq_read_err e;
-    assert_int_equal(rq_matrix_read_mat(p, "I", &m, &e), RQ_OK);
+    assert_int_equal(rq_matrix_read_mat(p, "I", test_limit, &m, &e), RQ_OK);
     double wi[6] = {1, -2, 3, -4, 5, 2147483647.0};
     expect_matrix(&m, 2, 3, wi);
     rq_matrix_free(&m);
-    assert_int_equal(rq_matrix_read_mat(p, "F", &m, &e), RQ_OK);
+    assert_int_equal(rq_matrix_read_mat(p, "F", test_limit, &m, &e), RQ_OK);
     double wf[6] = {0.5, 1.25, -3.0, (double)1e-3f, 7.0, 8.0};
     expect_matrix(&m, 2, 3, wf);
     rq_matrix_free(&m);
-    assert_int_equal(rq_matrix_read_mat(p, "S", &m, &e), RQ_OK);
+    assert_int_equal(rq_matrix_read_mat(p, "S", test_limit, &m, &e), RQ_OK);
     double ws[9] = {4, 0, -1, 0, 2.5, 0, 7, 0, 0};
     expect_matrix(&m, 3, 3, ws);
     rq_matrix_free(&m);
-    assert_int_equal(rq_matrix_read_mat(p, "Z", &m, &e), RQ_ERR_INPUT);
+    assert_int_equal(rq_matrix_read_mat(p, "Z", test_limit, &m, &e), RQ_ERR_INPUT);
     assert_string_equal(e.msg, "variable 'Z' is complex: plant matrices are real");
-    assert_int_equal(rq_matrix_read_mat(p, "T", &m, &e), RQ_ERR_INPUT);
+    assert_int_equal(rq_matrix_read_mat(p, "T", test_limit, &m, &e), RQ_ERR_INPUT);
     assert_string_equal(e.msg, "variable 'T' has 3 dimensions, expected a 2-d matrix");
-    size_t old = rq_matrix_set_max_entries(5);
-    assert_int_equal(rq_matrix_read_mat(p, "I", &m, &e), RQ_ERR_INPUT);
+    size_t old = set_limit(5);
+    assert_int_equal(rq_matrix_read_mat(p, "I", test_limit, &m, &e), RQ_ERR_INPUT);
     assert_string_equal(e.msg, "variable 'I': a 2 x 3 matrix exceeds the limit of 5 entries"
              " (raise it with --limit matrix-entries=N)");
-    rq_matrix_set_max_entries(old);
+    set_limit(old);
     /* not a MAT-file at all, and a missing file */
     const char *t = write_text("text.mat", "this is not a MAT-file\n");
-    assert_int_equal(rq_matrix_read_mat(t, "A", &m, &e), RQ_ERR_INPUT);
+    assert_int_equal(rq_matrix_read_mat(t, "A", test_limit, &m, &e), RQ_ERR_INPUT);
     assert_true(strncmp(e.msg, "'", 1) == 0 && strstr(e.msg, "is not a MAT-file (v5 or v7.3)"));
-    assert_int_equal(rq_matrix_read_mat(tpath("none.mat"), "A", &m, &e), RQ_ERR_IO);
+    assert_int_equal(rq_matrix_read_mat(tpath("none.mat"), "A", test_limit, &m, &e), RQ_ERR_IO);
     assert_true(strstr(e.msg, "cannot open") == e.msg);
 }
 
@@ -247,7 +265,7 @@ static void test_mtx_variants(void **state)
                                           "2 1 -0.5\n"
                                           "  3   3   4e0  \n"
                                           "3 2 0.25\n");
-    rq_matrix m = read_ok(rq_matrix_read_mtx, p);
+    rq_matrix m = read_ok(read_mtx, p);
     double w1[9] = {2, -1.5, 0, -1.5, 0, 0.25, 0, 0.25, 4};
     expect_matrix(&m, 3, 3, w1);
     rq_matrix_free(&m);
@@ -258,7 +276,7 @@ static void test_mtx_variants(void **state)
                               "2 1 -7\n"
                               "1 3 1\n"
                               "2 2 3\n");
-    m = read_ok(rq_matrix_read_mtx, p);
+    m = read_ok(read_mtx, p);
     double w2[6] = {0, -7, 0, 3, 6, 0};
     expect_matrix(&m, 2, 3, w2);
     rq_matrix_free(&m);
@@ -267,7 +285,7 @@ static void test_mtx_variants(void **state)
                                "3 3 2\n"
                                "2 1 1.5\n"
                                "3 2 -2\n");
-    m = read_ok(rq_matrix_read_mtx, p);
+    m = read_ok(read_mtx, p);
     double w3[9] = {0, 1.5, 0, -1.5, 0, -2, 0, 2, 0};
     expect_matrix(&m, 3, 3, w3);
     rq_matrix_free(&m);
@@ -277,21 +295,21 @@ static void test_mtx_variants(void **state)
                               "1\r\n"
                               "2 3\r\n"
                               "4\r\n");
-    m = read_ok(rq_matrix_read_mtx, p);
+    m = read_ok(read_mtx, p);
     double w4[4] = {1, 2, 3, 4};
     expect_matrix(&m, 2, 2, w4);
     rq_matrix_free(&m);
     /* array, symmetric: lower triangle column by column */
     p = write_text("arrsym.mtx", "%%MatrixMarket matrix array real symmetric\n"
                                  "3 3\n1\n2\n3\n4\n5\n6\n");
-    m = read_ok(rq_matrix_read_mtx, p);
+    m = read_ok(read_mtx, p);
     double w5[9] = {1, 2, 3, 2, 4, 5, 3, 5, 6};
     expect_matrix(&m, 3, 3, w5);
     rq_matrix_free(&m);
     /* array, skew-symmetric: strictly lower triangle */
     p = write_text("arrskew.mtx", "%%MatrixMarket matrix array real skew-symmetric\n"
                                   "3 3\n1\n2\n3\n");
-    m = read_ok(rq_matrix_read_mtx, p);
+    m = read_ok(read_mtx, p);
     double w6[9] = {0, 1, 2, -1, 0, 3, -2, -3, 0};
     expect_matrix(&m, 3, 3, w6);
     rq_matrix_free(&m);
@@ -300,7 +318,7 @@ static void test_mtx_variants(void **state)
 static void test_mtx_errors(void **state)
 {
     (void)state;
-    rq_status (*rd)(const char *, rq_matrix *, rq_read_err *) = rq_matrix_read_mtx;
+    rq_status (*rd)(const char *, rq_matrix *, rq_read_err *) = read_mtx;
     read_bad(rd, "e1.mtx", "", 1, 1, "expected a '%%MatrixMarket' header line");
     read_bad(rd, "e2.mtx", "%%MatrixMarket matrix coordinate\n", 1, 33,
              "incomplete header: missing the field (expected '%%MatrixMarket matrix "
@@ -338,18 +356,18 @@ static void test_mtx_errors(void **state)
     read_bad(rd, "e18.mtx", "%%MatrixMarket matrix coordinate real general\n1 1 1\n1 1 2\n1 1 3\n",
              4, 1, "more entries than the 1 declared on line 2");
     /* the entry limit */
-    size_t old = rq_matrix_set_max_entries(10);
+    size_t old = set_limit(10);
     read_bad(rd, "e19.mtx", "%%MatrixMarket matrix array real general\n4 4\n", 2, 1,
              "a 4 x 4 matrix exceeds the limit of 10 entries"
              " (raise it with --limit matrix-entries=N)");
     read_bad(rd, "e20.mtx", "%%MatrixMarket matrix coordinate real general\n100000000000 100000000000 1\n", 2, 1,
              "a 100000000000 x 100000000000 matrix exceeds the limit of 10 entries"
              " (raise it with --limit matrix-entries=N)");
-    rq_matrix_set_max_entries(old);
-    assert_int_equal(rq_matrix_max_entries(), RQ_MATRIX_MAX_ENTRIES);
+    set_limit(old);
+    assert_int_equal(test_limit, 0);
     rq_matrix m;
     rq_read_err e;
-    assert_int_equal(rq_matrix_read_mtx(tpath("missing.mtx"), &m, &e), RQ_ERR_IO);
+    assert_int_equal(read_mtx(tpath("missing.mtx"), &m, &e), RQ_ERR_IO);
     assert_true(strstr(e.msg, "cannot open") == e.msg);
 }
 
@@ -364,16 +382,16 @@ static void test_csv(void **state)
                                         "   # indented comment\n"
                                         "4e-3 ,5,  6  \n"
                                         "\t\n");
-    rq_matrix m = read_ok(rq_matrix_read_csv, p);
+    rq_matrix m = read_ok(read_csv, p);
     double w[6] = {1, 4e-3, 2.5, 5, -3, 6};
     expect_matrix(&m, 2, 3, w);
     rq_matrix_free(&m);
     p = write_text("b.csv", "42\n");
-    m = read_ok(rq_matrix_read_csv, p);
+    m = read_ok(read_csv, p);
     assert_true(m.rows == 1 && m.cols == 1 && m.v[0] == 42.0);
     rq_matrix_free(&m);
 
-    rq_status (*rd)(const char *, rq_matrix *, rq_read_err *) = rq_matrix_read_csv;
+    rq_status (*rd)(const char *, rq_matrix *, rq_read_err *) = read_csv;
     read_bad(rd, "c1.csv", "1,2,3\n4,5\n", 2, 4, "row has 2 fields, expected 3 as in line 1");
     read_bad(rd, "c2.csv", "# x\n1,2\n3,4,5\n", 3, 5, "row has more than 2 fields, expected 2 as in line 2");
     read_bad(rd, "c3.csv", "1, abc, 3\n", 1, 4, "expected a number, got 'abc'");
@@ -383,9 +401,9 @@ static void test_csv(void **state)
     read_bad(rd, "c7.csv", "1,2,\n", 1, 5, "empty field");
     read_bad(rd, "c8.csv", "# nothing\n\n", 2, 1, "no numbers in the file");
     read_bad(rd, "c9.csv", "1 2,3\n", 1, 1, "expected a number, got '1 2'");
-    size_t old = rq_matrix_set_max_entries(5);
+    size_t old = set_limit(5);
     read_bad(rd, "c10.csv", "1,2\n3,4\n5,6\n", 3, 3, "more than the limit of 5 entries");
-    rq_matrix_set_max_entries(old);
+    set_limit(old);
 }
 
 static void test_alloc_failures(void **state)
@@ -400,9 +418,9 @@ static void test_alloc_failures(void **state)
         rq_matrix m1, m2;
         rq_read_err e;
         rq_alloc_fail_at(k);
-        rq_status s1 = rq_matrix_read_csv(p, &m1, &e);
+        rq_status s1 = read_csv(p, &m1, &e);
         rq_alloc_fail_at(k);
-        rq_status s2 = rq_matrix_read_mtx(q, &m2, &e);
+        rq_status s2 = read_mtx(q, &m2, &e);
         rq_alloc_fail_at(0);
         assert_true(s1 == RQ_OK || s1 == RQ_ERR_NOMEM);
         assert_true(s2 == RQ_OK || s2 == RQ_ERR_NOMEM);

@@ -1,5 +1,6 @@
 /*
- * matread.c — Matrix Market, CSV and MAT-file matrices; see matread.h.
+ * matread.c — reading Matrix Market, CSV and MAT-file matrices (the plant's
+ * input front end); see matread.h.  The writers are runtime/matrix.c.
  *
  * The text readers go line by line (getline), so a position is known for
  * every token: errors carry the 1-based line and the 1-based byte column of
@@ -7,21 +8,18 @@
  * known and checked against the entry limit (the CSV reader, which learns the
  * size as it goes, checks as it grows).  Matrix Market follows the NIST
  * format description (Boisvert, Pozo & Remington 1996); MAT-files go through
- * libmatio, which only this file includes.  matio's log goes to a handler
- * of ours (installed once, process-wide) that keeps the last message for the
- * error text instead of printing it.
+ * libmatio.  matio's log goes to the handler of runtime/matrix.c, which
+ * keeps the last message (per thread) for the error text instead of
+ * printing it.
  */
 #include "matread.h"
-#include "atomic.h"
 #include "mem.h"
 
 #include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdarg.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,24 +28,7 @@
 
 #include <matio.h>
 
-static atomic_size_t max_entries = RQ_MATRIX_MAX_ENTRIES;
 #define RAISE " (raise it with --limit matrix-entries=N)"
-
-size_t rq_matrix_set_max_entries(size_t n)
-{
-    if (n == 0) return atomic_load(&max_entries);
-    return atomic_exchange(&max_entries, n);
-}
-
-size_t rq_matrix_max_entries(void) { return atomic_load(&max_entries); }
-
-void rq_matrix_free(rq_matrix *m)
-{
-    if (!m) return;
-    rq_free(m->v);
-    m->v = NULL;
-    m->rows = m->cols = 0;
-}
 
 __attribute__((format(printf, 4, 5))) static void set_err(rq_read_err *e, long line, long col,
                                                           const char *fmt, ...)
@@ -69,9 +50,12 @@ static void clear_err(rq_read_err *e)
 }
 
 /* rows * cols within the limit (and without overflow). */
-static int size_ok(size_t rows, size_t cols)
+/* The entry limit a reader applies: the caller's, or the default. */
+static size_t lim_of(size_t limit) { return limit ? limit : RQ_MATRIX_MAX_ENTRIES; }
+
+static int size_ok(size_t rows, size_t cols, size_t limit)
 {
-    size_t lim = rq_matrix_max_entries();
+    size_t lim = lim_of(limit);
     return cols == 0 || rows <= lim / cols;
 }
 
@@ -205,7 +189,7 @@ static int next_value(reader *r, size_t *pos, size_t *start, size_t *len, int *h
     }
 }
 
-rq_status rq_matrix_read_mtx(const char *path, rq_matrix *out, rq_read_err *err)
+rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_read_err *err)
 {
     memset(out, 0, sizeof *out);
     clear_err(err);
@@ -315,9 +299,9 @@ rq_status rq_matrix_read_mtx(const char *path, rq_matrix *out, rq_read_err *err)
     }
     size_t M = dim[0], N = dim[1], nnz = dim[2];
     long size_line = r.line;
-    if (!size_ok(M, N)) {
+    if (!size_ok(M, N, limit)) {
         set_err(err, size_line, 1, "a %zu x %zu matrix exceeds the limit of %zu entries" RAISE, M, N,
-                rq_matrix_max_entries());
+                lim_of(limit));
         goto fail;
     }
     if (sym != SYM_GENERAL && M != N) {
@@ -453,26 +437,9 @@ fail:
     return st;
 }
 
-rq_status rq_matrix_write_mtx(const char *path, const rq_matrix *m, const char *comment)
-{
-    rq_atomic a;
-    FILE *f = rq_atomic_open(&a, path);
-    if (!f) return RQ_ERR_IO;
-    fprintf(f, "%%%%MatrixMarket matrix array real general\n");
-    for (const char *c = comment; c && *c;) {
-        const char *nl = strchr(c, '\n');
-        size_t k = nl ? (size_t)(nl - c) : strlen(c);
-        fprintf(f, "%%%.*s\n", (int)k, c);
-        c += k + (nl ? 1 : 0);
-    }
-    fprintf(f, "%zu %zu\n", m->rows, m->cols);
-    for (size_t k = 0; k < m->rows * m->cols; k++) fprintf(f, "%.17g\n", m->v[k]);
-    return rq_atomic_commit(&a) == 0 ? RQ_OK : RQ_ERR_IO;
-}
-
 /* ---- CSV ------------------------------------------------------------------------------- */
 
-rq_status rq_matrix_read_csv(const char *path, rq_matrix *out, rq_read_err *err)
+rq_status rq_matrix_read_csv(const char *path, size_t limit, rq_matrix *out, rq_read_err *err)
 {
     memset(out, 0, sizeof *out);
     clear_err(err);
@@ -517,9 +484,9 @@ rq_status rq_matrix_read_csv(const char *path, rq_matrix *out, rq_read_err *err)
             }
             /* grow the row-major store */
             size_t need = rows * (rows ? cols : 0) + count + 1;
-            if (need > rq_matrix_max_entries()) {
+            if (need > lim_of(limit)) {
                 set_err(err, r.line, (long)fs + 1, "more than the limit of %zu entries",
-                        rq_matrix_max_entries());
+                        lim_of(limit));
                 goto fail;
             }
             if (need > cap) {
@@ -581,19 +548,6 @@ fail:
 
 /* ---- MAT-files (libmatio) ------------------------------------------------------------------ */
 
-/* matio reports through a global logger; keep its last message per thread
- * (for our error text) instead of letting it print. */
-static _Thread_local char mat_msg[160];
-static pthread_once_t mat_once = PTHREAD_ONCE_INIT;
-
-static void mat_log(int level, char *message)
-{
-    (void)level;
-    snprintf(mat_msg, sizeof mat_msg, "%s", message ? message : "");
-}
-
-static void mat_init(void) { Mat_LogInitFunc("rideq", mat_log); }
-
 static int to_double(enum matio_types t, const void *data, size_t k, double *x)
 {
     switch (t) {
@@ -645,23 +599,23 @@ static void list_vars(mat_t *mat, char *buf, size_t cap)
     if (count == 0) snprintf(buf, cap, "none");
 }
 
-rq_status rq_matrix_read_mat(const char *path, const char *var, rq_matrix *out,
+rq_status rq_matrix_read_mat(const char *path, const char *var, size_t limit, rq_matrix *out,
                              rq_read_err *err)
 {
     memset(out, 0, sizeof *out);
     clear_err(err);
-    pthread_once(&mat_once, mat_init);
+    rq_mat_quiet();
     FILE *probe = fopen(path, "rb");
     if (!probe) {
         set_err(err, 0, 0, "cannot open '%s': %s", path, strerror(errno));
         return RQ_ERR_IO;
     }
     fclose(probe);
-    mat_msg[0] = '\0';
+    rq_mat_last_message()[0] = '\0';
     mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
     if (!mat) {
         set_err(err, 0, 0, "'%s' is not a MAT-file (v5 or v7.3)%s%s", path,
-                mat_msg[0] ? ": " : "", mat_msg);
+                rq_mat_last_message()[0] ? ": " : "", rq_mat_last_message());
         return RQ_ERR_INPUT;
     }
     rq_status st = RQ_ERR_INPUT;
@@ -675,15 +629,15 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, rq_matrix *out,
         set_err(err, 0, 0, "no variable '%s' in '%s' (variables: %s)", var, path, names);
         goto done;
     }
-    if (mv->rank == 2 && !size_ok(mv->dims[0], mv->dims[1])) {
+    if (mv->rank == 2 && !size_ok(mv->dims[0], mv->dims[1], limit)) {
         set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
-                var, mv->dims[0], mv->dims[1], rq_matrix_max_entries());
+                var, mv->dims[0], mv->dims[1], lim_of(limit));
         goto done;
     }
     Mat_VarFree(mv);
     if (!(mv = Mat_VarRead(mat, var))) {
         set_err(err, 0, 0, "cannot read variable '%s' from '%s'%s%s", var, path,
-                mat_msg[0] ? ": " : "", mat_msg);
+                rq_mat_last_message()[0] ? ": " : "", rq_mat_last_message());
         goto done;
     }
     if (mv->isComplex) {
@@ -696,9 +650,9 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, rq_matrix *out,
         goto done;
     }
     size_t M = mv->dims[0], N = mv->dims[1];
-    if (!size_ok(M, N)) {
+    if (!size_ok(M, N, limit)) {
         set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
-                var, M, N, rq_matrix_max_entries());
+                var, M, N, lim_of(limit));
         goto done;
     }
     if (M * N > 0 && !(v = rq_calloc(M * N, sizeof *v))) {
@@ -753,56 +707,3 @@ done:
     return st;
 }
 
-/* A MATLAB identifier: a letter, then letters, digits and '_', at most 63. */
-static int mat_name_ok(const char *s)
-{
-    if (!s || !isalpha((unsigned char)s[0])) return 0;
-    size_t k = 1;
-    for (; s[k]; k++)
-        if (!isalnum((unsigned char)s[k]) && s[k] != '_') return 0;
-    return k <= 63;
-}
-
-rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const *names,
-                              const rq_matrix *mats, int v73)
-{
-    for (size_t k = 0; k < nvars; k++)
-        if (!mat_name_ok(names[k])) return RQ_ERR_INPUT;
-    pthread_once(&mat_once, mat_init);
-    size_t n = strlen(path);
-    char *tmp = rq_malloc(n + 32);
-    if (!tmp) return RQ_ERR_NOMEM;
-    snprintf(tmp, n + 32, "%s.tmp.%ld", path, (long)getpid());
-    remove(tmp);
-    /* a fixed header text: libmatio's default carries the time of day, so
-     * the same matrices would give different bytes on every run */
-    mat_t *mat = Mat_CreateVer(tmp, RQ_MAT_HEADER, v73 ? MAT_FT_MAT73 : MAT_FT_MAT5);
-    if (!mat) {
-        rq_free(tmp);
-        return RQ_ERR_IO;
-    }
-    int ok = 1;
-    double dummy = 0.0;
-    for (size_t k = 0; k < nvars && ok; k++) {
-        size_t dims[2] = {mats[k].rows, mats[k].cols};
-        void *data = mats[k].v ? (void *)mats[k].v : &dummy;
-        matvar_t *mv = Mat_VarCreate(names[k], MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data,
-                                     MAT_F_DONT_COPY_DATA);
-        if (!mv) {
-            ok = 0;
-            break;
-        }
-        if (Mat_VarWrite(mat, mv, MAT_COMPRESSION_NONE) != 0) ok = 0;
-        Mat_VarFree(mv);
-    }
-    if (Mat_Close(mat) != 0) ok = 0;
-    if (ok) { /* flush to disk before the rename makes it visible */
-        int fd = open(tmp, O_RDONLY);
-        if (fd < 0 || fsync(fd) != 0) ok = 0;
-        if (fd >= 0) close(fd);
-    }
-    if (ok && rename(tmp, path) != 0) ok = 0;
-    if (!ok) remove(tmp);
-    rq_free(tmp);
-    return ok ? RQ_OK : RQ_ERR_IO;
-}
