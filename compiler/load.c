@@ -181,7 +181,6 @@ typedef struct anchor {
     const char *name;
     rq_node *node;
     long long size; /* nodes in the subtree, with aliases expanded */
-    struct anchor *next;
 } anchor;
 
 typedef struct builder {
@@ -191,7 +190,8 @@ typedef struct builder {
     size_t len;
     frame *stack;
     int depth, cap;
-    anchor *anchors;
+    anchor **atab;       /* anchors by name (anchor_slot), amask + 1 slots or NULL */
+    size_t amask, acount; /* slots - 1, slots in use */
     rq_node *root;
     long long nodes;       /* nodes created */
     long long alias_nodes; /* nodes reachable through aliases */
@@ -278,16 +278,50 @@ static rq_node *new_node(builder *b, rq_type t, rq_span sp)
     return n;
 }
 
+/* Anchors by name, for the aliases: open addressing with linear probing in
+ * a power-of-two table kept at most half full, so that each alias costs
+ * O(1) however many anchors came before it (a list walk took 98 s on a file
+ * of 200 000 anchors and 90 000 aliases).  The slot of name: its entry, or
+ * the empty slot where it belongs. */
+static anchor **anchor_slot(anchor **tab, size_t mask, const char *name)
+{
+    size_t i = key_hash(name) & mask;
+    while (tab[i] && strcmp(tab[i]->name, name) != 0) i = (i + 1) & mask;
+    return &tab[i];
+}
+
+/* Twice the slots (64 at first), entries moved over; -1 on no memory. */
+static int anchor_grow(builder *b)
+{
+    size_t cap = b->atab ? 2 * (b->amask + 1) : 64;
+    anchor **tab = rq_calloc(cap, sizeof *tab);
+    if (!tab) {
+        b->s->oom = 1;
+        return -1;
+    }
+    for (size_t i = 0; b->atab && i <= b->amask; i++)
+        if (b->atab[i]) *anchor_slot(tab, cap - 1, b->atab[i]->name) = b->atab[i];
+    rq_free(b->atab);
+    b->atab = tab;
+    b->amask = cap - 1;
+    return 0;
+}
+
+/* A name defined again replaces its entry: in YAML an alias refers to the
+ * latest definition of its anchor before the alias. */
 static int remember_anchor(builder *b, const yaml_char_t *name, rq_node *n)
 {
     if (!name) return 0;
+    if ((!b->atab || 2 * (b->acount + 1) > b->amask + 1) && anchor_grow(b)) return -1;
     anchor *a = rq_salloc(b->s, sizeof *a);
     if (!a) return -1;
     a->name = rq_sstrdup(b->s, (const char *)name);
+    if (!a->name) return -1;
     a->node = n;
     a->size = -1; /* computed on first use (collections are not complete yet) */
-    a->next = b->anchors;
-    b->anchors = a;
+    anchor **slot = anchor_slot(b->atab, b->amask, a->name);
+    if (!*slot) b->acount++;
+    *slot = a;
     return 0;
 }
 
@@ -427,8 +461,7 @@ static int on_alias(builder *b, yaml_event_t *ev)
 {
     rq_span sp = mark_span(b, ev->start_mark, ev->end_mark);
     const char *name = (const char *)ev->data.alias.anchor;
-    anchor *a = b->anchors;
-    while (a && strcmp(a->name, name) != 0) a = a->next;
+    anchor *a = b->atab ? *anchor_slot(b->atab, b->amask, name) : NULL;
     if (!a) {
         rq_error(b->s, sp, "unknown-anchor", "alias '*%s' refers to no anchor", name);
         return -1;
@@ -556,6 +589,7 @@ static rq_node *parse(rq_session *s, const char *path, const char *text, size_t 
     yaml_parser_delete(&p);
     for (int i = 0; i < b.depth; i++) rq_free(b.stack[i].kids);
     rq_free(b.stack);
+    rq_free(b.atab);
     if (fail || s->oom) return NULL;
     if (!b.root || docs == 0) {
         rq_error(s, point_span(path, 1, 1), "empty-file", "file is empty; expected a rideq document");

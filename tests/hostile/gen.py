@@ -15,7 +15,9 @@ OUTDIR/manifest.tsv with one case per line:
 
     ID  CATEGORY  COMMAND  FILE  [ARGS...]      (tab-separated)
 
-COMMAND is what tests/hostile/run.py runs: check, compile (with --json),
+A case may also have FILE.expect: its exact exit status (first line) and
+stderr (the rest), for inputs whose outcome is known.  COMMAND is what
+tests/hostile/run.py runs: check, compile (with --json),
 compile-o (compile -o into a directory holding a previous result), frf,
 rate (rideq iso rate), run (rideq run -o into a directory holding a
 previous result).  Categories:
@@ -23,7 +25,8 @@ previous result).  Categories:
   flip       random byte flips / bit flips of every example
   trunc      truncation of every example at every line (--quick: a sample)
   nest       deep nesting of flow and block collections
-  alias      alias bombs, alias chains, recursive and unknown aliases
+  alias      alias bombs, alias chains, recursive and unknown aliases, and
+             200 000 anchors with 90 000 aliases (the anchor lookup's cost)
   number     giant, tiny, overflowing and denormal numbers, in files that
              otherwise compile, so the numbers reach the linear algebra
   nonfinite  .nan/.inf and overflowing literals in networks, state-space
@@ -55,6 +58,7 @@ class Gen:
         self.nflips = nflips
         self.rng = random.Random(seed)
         self.cases = []
+        self.always = set()  # indices of cases in every run, --quick too
 
     def add(self, category, command, rel, data, *args):
         """Write data (bytes or str) at tree/rel and record a case."""
@@ -67,13 +71,22 @@ class Gen:
                 f.write(data)
         self.cases.append((category, command, os.path.join("tree", rel)) + tuple(args))
 
+    def expect(self, status, stderr):
+        """The last case must end with this exit status and exactly this
+        stderr (written beside the input as FILE.expect, for run.py); such a
+        case is also part of the --quick set."""
+        path = os.path.join(self.out, self.cases[-1][2]) + ".expect"
+        with open(path, "w") as f:
+            f.write("%d\n%s" % (status, stderr))
+        self.always.add(len(self.cases) - 1)
+
     def write_manifest(self):
         cases = self.cases
         if self.quick:  # every mutation, about a third of each hand-made category
             cases, seen = [], {}
-            for c in self.cases:
+            for k, c in enumerate(self.cases):
                 n = seen[c[0]] = seen.get(c[0], 0) + 1
-                if c[0] in ("flip", "trunc") or n % 3 == 1:
+                if c[0] in ("flip", "trunc") or n % 3 == 1 or k in self.always:
                     cases.append(c)
         with open(os.path.join(self.out, "manifest.tsv"), "w") as f:
             for i, c in enumerate(cases):
@@ -215,6 +228,39 @@ def aliases(g):
           "outputs: {a: {node: n, quantity: acceleration}}\n")
     g.add("alias", "compile", "diag/h-alias-element-list.yaml",
           HDR + "ports: [seat]\nnodes: {m: {mass: 1}}\nelements: &l [{spring: [seat, m], k: 1}]\nx: *l\n")
+    many_anchors(g)
+
+
+def many_anchors(g):
+    """200 000 anchors and 90 000 aliases (about 3.6 MB, inside every limit).
+
+    Alias lookup used to walk a list of all anchors so far: this file took
+    98 s in `rideq check`; it must now finish well inside the CPU bound.  The
+    last 10 000 anchors reuse earlier names, and so does the value of m's
+    mass: an anchor name defined twice refers to its latest definition (a
+    sequence first, the number 10 later), so the only errors are the two
+    unknown keys, with the text of EXPECT (run.py compares it exactly)."""
+    distinct, total, naliases = 190000, 200000, 90000
+    rows = ["  - &v [1]"]
+    for r in range(0, total, 20):
+        rows.append("  - [" + ", ".join("&a%d %d" % (i % distinct, i % 1000) for i in range(r, r + 20)) + "]")
+    rows.append("  - &v 10")
+    arows = []
+    for r in range(0, naliases, 20):
+        arows.append("  - [" + ", ".join("*a%d" % (k * 7919 % distinct) for k in range(r, r + 20)) + "]")
+    lines = [HDR + "ports: [seat]", "anchors:"] + rows + [
+        "nodes: {m: {mass: *v}, n: {mass: 2}}", "aliases:"] + arows + [
+        "elements:", "  - {kelvin: [seat, m], k: 1000, c: 10}", "  - {spring: [m, n], k: 1}",
+        "outputs: {a: {node: n, quantity: acceleration}}"]
+    rel = "diag/h-alias-many-anchors.yaml"
+    aline = 4 + len(rows) + 2  # after the rows and the nodes line
+    keys = "rideq, kind, name, doc, space, axis, params, ports, nodes, elements, outputs"
+    expect = ("tree/{f}:4:1: error: unknown key 'anchors'\n"
+              "    4 | anchors:\n      | ^~~~~~~\nnote: allowed keys here: {k}\n"
+              "tree/{f}:{n}:1: error: unknown key 'aliases'\n"
+              "{n:5d} | aliases:\n      | ^~~~~~~\nnote: allowed keys here: {k}\n").format(f=rel, n=aline, k=keys)
+    g.add("alias", "check", rel, "\n".join(lines) + "\n")
+    g.expect(status=2, stderr=expect)
 
 
 def numbers(g):

@@ -22,6 +22,8 @@ space limit of --mem-mib MiB (default 1024).  A case fails when rideq
     trustworthy numbers"), or exits non-zero without an error message,
   - prints a NaN or an infinity on a successful run,
   - reports a sanitizer error on stderr,
+  - ends otherwise than its FILE.expect says, when there is one (exit
+    status on the first line, the exact stderr after it),
   - changes a previous result on a failed run (compile -o, run -o), or
     leaves a temporary file behind.
 
@@ -189,6 +191,15 @@ def run_case(rideq, out, case, opts):
         res["problems"].append("%.1f s (limit %.0f s)" % (wall, wall_limit))
     if SANITIZER.search(stderr):
         res["problems"].append("sanitizer report")
+    try:
+        with open(os.path.join(out, path + ".expect"), "rb") as f:
+            want_status, _, want_err = f.read().partition(b"\n")
+    except OSError:
+        want_status = None
+    if want_status is not None and res["status"] != int(want_status):
+        res["problems"].append("exit status %s, expected %d" % (res["status"], int(want_status)))
+    elif want_status is not None and stderr != want_err:
+        res["problems"].append("stderr differs from %s.expect" % os.path.basename(path))
     for dirpath, _, files in os.walk(work):
         for name in files:
             if ".tmp" in name:
