@@ -19,10 +19,16 @@
  *  - X = F Z, then G = (C Q) X + D.
  *
  * The hot loops (the column update and the blocked rank-NB update of the
- * right-hand sides) have AVX2+FMA versions chosen once per plan; complex
- * numbers are kept split (re | im) so that the real factors (H, C Q) multiply
- * complex vectors without wasted products.  A condition estimate comes with
- * each solve: one extra right-hand side whose entries (of modulus one) are
+ * right-hand sides) have AVX2+FMA and AVX-512VL versions chosen once per plan
+ * (RQ_KERNEL overrides the choice; see kernel_choice); complex numbers are
+ * kept split (re | im) so that the real factors (H, C Q) multiply complex
+ * vectors without wasted products.  Every version performs, per element, the
+ * same fused multiply-adds in the same order — the portable C ones through
+ * fma() — so the choice changes the speed and never a bit of G or rcond
+ * (a shard's numbers must not depend on the CPU it ran on: docs/cluster.md).
+ * The build keeps -std=c11, under which GCC does not contract a*b + c into
+ * an fma on its own: the only fused operations are the ones written here.
+ * A condition estimate comes with each solve: one extra right-hand side whose entries (of modulus one) are
  * chosen during the back substitution to make the solution grow, as in the
  * LINPACK estimator (Cline, Moler, Stewart & Wilkinson 1979), together with
  * the actual right-hand sides: ||M^-1||_inf >= ||x||_inf / ||b||_inf for
@@ -39,6 +45,7 @@
 
 #include <math.h>
 #include <stdatomic.h>
+#include <stdlib.h>
 #include <string.h>
 
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -56,7 +63,8 @@ struct rq_frf_plan {
     rq_frf_kind kind;
     size_t n, m, p;
     unsigned flags;
-    int avx2; /* 0 portable kernels, 1 AVX2+FMA, 2 AVX2+FMA with AVX-512VL registers */
+    int avx2; /* kernels: 0 portable, 1 AVX2+FMA, 2 AVX2+FMA with AVX-512VL registers
+               * (the same bits from each; only the speed differs) */
     /* state space: negH = -H (n-by-n, ld n; the off-diagonal part of M),
      * Bt = Q^T B (n-by-m), negCt = -(C Q) stored row by row (p rows of n),
      * D (p-by-m or NULL), offsum[i] = sum_{j != i} |H_ij| (row sums),
@@ -108,6 +116,30 @@ static int cpu_avx2(void)
 #endif
 }
 
+/* The kernels a new plan uses: the best the CPU has, unless the flags or the
+ * environment variable RQ_KERNEL (portable, avx2, avx512 or auto; unset or
+ * any other value means auto) ask for fewer.  A request for kernels the CPU
+ * lacks gets the best it has, so RQ_KERNEL=avx512 is safe everywhere.  Read
+ * at each plan, not cached: the library writes no process-wide state. */
+static int kernel_choice(unsigned flags)
+{
+    int best = cpu_avx2(), want = best;
+    const char *env = getenv("RQ_KERNEL");
+    if (env && strcmp(env, "portable") == 0) want = 0;
+    else if (env && strcmp(env, "avx2") == 0) want = 1;
+    else if (env && strcmp(env, "avx512") == 0) want = 2;
+    if (flags & RQ_FRF_PORTABLE) want = 0;
+    if ((flags & RQ_FRF_NO_AVX512) && want > 1) want = 1;
+    return want < best ? want : best;
+}
+
+const char *rq_frf_plan_kernels(const rq_frf_plan *plan)
+{
+    static const char *const name[] = {"portable", "avx2", "avx512"};
+    const rq_frf_plan *pl = plan->kind == RQ_FRF_MCK && plan->fo ? plan->fo : plan;
+    return name[pl->avx2];
+}
+
 static rq_status la_status(rq_la_err e)
 {
     return e == RQ_LA_OK ? RQ_OK : e == RQ_LA_NOMEM ? RQ_ERR_NOMEM : RQ_ERR_NUMERIC;
@@ -152,8 +184,7 @@ static rq_frf_plan *plan_new(rq_frf_kind kind, size_t n, size_t m, size_t p, uns
     pl->m = m;
     pl->p = p;
     pl->flags = flags;
-    pl->avx2 = (flags & RQ_FRF_PORTABLE) ? 0 : cpu_avx2();
-    if ((flags & RQ_FRF_NO_AVX512) && pl->avx2 > 1) pl->avx2 = 1;
+    pl->avx2 = kernel_choice(flags);
     return pl;
 }
 
@@ -231,7 +262,12 @@ fail:
  */
 
 /* W[i] -= sum_t R(i, t) Z[t] for rows i < nr, R(i, t) = Rr[i*si + t*st] +
- * j Ri[..] (Ri NULL: real R), Z[t] the row at Z + t*2*mp. */
+ * j Ri[..] (Ri NULL: real R), Z[t] the row at Z + t*2*mp.  Per element and
+ * term t, in this order (the vector kernels do exactly the same):
+ *   wr = fma(-br, zr, wr);  wi = fma(-br, zi, wi);
+ *   wr = fma( bi, zi, wr);  wi = fma(-bi, zr, wi);   (complex R only)
+ * A real R skips the bi terms rather than multiplying by 0: 0 * inf would be
+ * NaN and -0 + 0 would lose the sign of a zero. */
 static void upd_c(size_t nr, size_t nt, const double *Rr, const double *Ri, size_t si, size_t st,
                   const double *Z, double *W, size_t mp)
 {
@@ -239,11 +275,20 @@ static void upd_c(size_t nr, size_t nt, const double *Rr, const double *Ri, size
     for (size_t i = 0; i < nr; i++) {
         double *wr = W + i * w2, *wi = wr + mp;
         for (size_t t = 0; t < nt; t++) {
-            double br = Rr[i * si + t * st], bi = Ri ? Ri[i * si + t * st] : 0.0;
+            double br = Rr[i * si + t * st];
             const double *zr = Z + t * w2, *zi = zr + mp;
-            for (size_t r = 0; r < mp; r++) {
-                wr[r] = wr[r] - br * zr[r] + bi * zi[r];
-                wi[r] = wi[r] - br * zi[r] - bi * zr[r];
+            if (Ri) {
+                double bi = Ri[i * si + t * st];
+                for (size_t r = 0; r < mp; r++) {
+                    double a = fma(-br, zr[r], wr[r]), b = fma(-br, zi[r], wi[r]);
+                    wr[r] = fma(bi, zi[r], a);
+                    wi[r] = fma(-bi, zr[r], b);
+                }
+            } else {
+                for (size_t r = 0; r < mp; r++) {
+                    wr[r] = fma(-br, zr[r], wr[r]);
+                    wi[r] = fma(-br, zi[r], wi[r]);
+                }
             }
         }
     }
@@ -316,7 +361,10 @@ __attribute__((target("avx2,fma"))) static void upd_avx2(size_t nr, size_t nt, c
 
 #ifdef RQ_FRF_X86
 /* Two rows at a time: the loads of Z are shared and there are twice as many
- * independent accumulators (needs the 32 vector registers of AVX-512VL). */
+ * independent accumulators (needs the 32 vector registers of AVX-512VL).
+ * Each row gets exactly upd_panel's operations in upd_panel's order (the
+ * interleaving of the two rows changes no row's arithmetic), and an odd
+ * last row goes to upd_avx2: the same bits as the one-row kernels. */
 __attribute__((target("avx2,fma,avx512f,avx512vl"), always_inline)) static inline void
 upd_panel2(size_t nr, size_t nt, const double *Rr, const double *Ri, size_t si, size_t st,
            const double *Z, double *W, size_t mp, size_t q, const int NV)
@@ -400,26 +448,38 @@ upd_avx512(size_t nr, size_t nt, const double *Rr, const double *Ri, size_t si, 
  *   keep (no exchange): slot = c;       c = h - l c
  *   swap (exchange):    slot = h;       c = c - l h
  * The diagonal term j omega of column j-1 and the pivot row j are fixed up by
- * the caller. */
-static void elim_c(size_t j, int swap, const double *h, double *cr, double *ci, double *sr,
-                   double *si, double lr, double li)
+ * the caller.
+ *
+ * elim_rows does rows i0..j-1 one at a time with the fused operations of
+ * elim_avx2's vector body, in its order; the portable kernel and the vector
+ * kernel's tail both use it, so a row's bits depend neither on the CPU nor
+ * on where the vector boundary falls.  The fma(.., 0.0) in -(lr b + li a)
+ * is the vector code's (it turns a -0 product into +0). */
+static inline void elim_rows(size_t i0, size_t j, int swap, const double *h, double *cr,
+                             double *ci, double *sr, double *si, double lr, double li)
 {
     if (!swap) {
-        for (size_t i = 0; i < j; i++) {
+        for (size_t i = i0; i < j; i++) {
             double a = cr[i], b = ci[i];
             sr[i] = a;
             si[i] = b;
-            cr[i] = h[i] - (lr * a - li * b);
-            ci[i] = -(lr * b + li * a);
+            cr[i] = fma(li, b, fma(-lr, a, h[i]));
+            ci[i] = fma(-li, a, fma(-lr, b, 0.0));
         }
     } else {
-        for (size_t i = 0; i < j; i++) {
+        for (size_t i = i0; i < j; i++) {
             sr[i] = h[i];
             si[i] = 0.0;
-            cr[i] -= lr * h[i];
-            ci[i] -= li * h[i];
+            cr[i] = fma(-lr, h[i], cr[i]);
+            ci[i] = fma(-li, h[i], ci[i]);
         }
     }
+}
+
+static void elim_c(size_t j, int swap, const double *h, double *cr, double *ci, double *sr,
+                   double *si, double lr, double li)
+{
+    elim_rows(0, j, swap, h, cr, ci, sr, si, lr, li);
 }
 
 #ifdef RQ_FRF_X86
@@ -452,22 +512,7 @@ __attribute__((target("avx2,fma"))) static void elim_avx2(size_t j, int swap, co
             _mm256_storeu_pd(ci + i, _mm256_fnmadd_pd(vli, hv, _mm256_loadu_pd(ci + i)));
         }
     }
-    /* The tail with the same fused operations as the vector body, so that a
-     * row's value does not depend on where the vector boundary falls. */
-    for (; i < j; i++) {
-        if (!swap) {
-            double a = cr[i], b = ci[i];
-            sr[i] = a;
-            si[i] = b;
-            cr[i] = fma(li, b, fma(-lr, a, h[i]));
-            ci[i] = fma(-li, a, fma(-lr, b, 0.0));
-        } else {
-            sr[i] = h[i];
-            si[i] = 0.0;
-            cr[i] = fma(-lr, h[i], cr[i]);
-            ci[i] = fma(-li, h[i], ci[i]);
-        }
-    }
+    elim_rows(i, j, swap, h, cr, ci, sr, si, lr, li); /* the tail, as elim_c */
 }
 #endif
 

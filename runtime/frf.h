@@ -40,11 +40,20 @@
 /* Plan flags (bitwise or; 0 for the defaults). */
 enum {
     RQ_FRF_NO_BALANCE = 1u << 0,     /* state space: skip the balancing (dgebal) */
-    RQ_FRF_PORTABLE = 1u << 1,       /* use the portable C kernels even on AVX2+FMA CPUs */
+    RQ_FRF_PORTABLE = 1u << 1,       /* use the portable C kernels even on AVX2+FMA CPUs
+                                         (as RQ_KERNEL=portable; the same bits, slower) */
     RQ_FRF_MCK_FIRST_ORDER = 1u << 2, /* second order: use x = (q, q'), needs M nonsingular
                                          (falls back to the dense path when it is not) */
     RQ_FRF_NO_AVX512 = 1u << 3        /* AVX2 kernels only, without AVX-512 (for testing) */
 };
+
+/* Kernels.  The state-space solve has portable C kernels and AVX2+FMA and
+ * AVX-512VL ones; all perform the same fused multiply-adds in the same
+ * order, so G and rcond are bitwise the same whichever a plan uses.  A plan
+ * takes the best the CPU has, or fewer when the flags above or the
+ * environment variable RQ_KERNEL (portable | avx2 | avx512 | auto, default
+ * auto; read when the plan is made) ask for fewer; a request for kernels
+ * the CPU lacks gets the best it has. */
 
 typedef enum rq_frf_kind { RQ_FRF_SS, RQ_FRF_MCK, RQ_FRF_MODAL } rq_frf_kind;
 
@@ -85,6 +94,9 @@ rq_status rq_frf_plan_modal(size_t nm, size_t m, size_t p, const double *f_hz, c
 void rq_frf_plan_free(rq_frf_plan *plan); /* NULL is a no-op */
 
 rq_frf_kind rq_frf_plan_kind(const rq_frf_plan *plan);
+/* "portable", "avx2" or "avx512": the kernels the plan (or the first-order
+ * plan of a second-order one) uses; static storage. */
+const char *rq_frf_plan_kernels(const rq_frf_plan *plan);
 size_t rq_frf_plan_order(const rq_frf_plan *plan); /* states, DOFs or modes */
 size_t rq_frf_plan_inputs(const rq_frf_plan *plan);
 size_t rq_frf_plan_outputs(const rq_frf_plan *plan);

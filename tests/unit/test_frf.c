@@ -1,8 +1,9 @@
 /*
  * test_frf.c — the plant frequency-response engine (runtime/frf.c): the
  * Hessenberg path against a direct dense solve, closed forms, the three plant
- * kinds against each other, thread-count independence, poles, and
- * frequencies on a pole.
+ * kinds against each other, thread-count independence, the same bits from
+ * every kernel path (portable, AVX2, AVX-512) and their choice by RQ_KERNEL,
+ * poles, and frequencies on a pole.
  *
  * Tolerances: the Hessenberg path and the dense LU are both backward stable,
  * so they agree to about kappa * eps; the test plants keep kappa below ~1e4
@@ -555,6 +556,130 @@ static void test_threads_bitwise(void **state)
     rq_free(Cd);
 }
 
+/* ---- kernel paths ---------------------------------------------------------------------- */
+
+/* The kernel paths this CPU has, as plan flags: portable always, then AVX2
+ * and AVX-512 when present (the flags of a path the CPU lacks would give a
+ * path already listed). */
+static size_t kernel_paths(unsigned fl[3], const char *name[3])
+{
+    const unsigned cand[3] = {RQ_FRF_PORTABLE, RQ_FRF_NO_AVX512, 0};
+    double A = -1.0, B = 1.0, C = 1.0;
+    size_t k = 0;
+    for (int i = 0; i < 3; i++) {
+        rq_frf_plan *pl;
+        assert_int_equal(rq_frf_plan_ss(1, 1, 1, &A, 1, &B, 1, &C, 1, NULL, 1, cand[i], &pl), RQ_OK);
+        const char *nm = rq_frf_plan_kernels(pl);
+        rq_frf_plan_free(pl);
+        if (k == 0 || strcmp(nm, name[k - 1]) != 0) {
+            fl[k] = cand[i];
+            name[k++] = nm;
+        }
+    }
+    return k;
+}
+
+/* G and rcond of one plant at nw frequencies on every path: the same bytes
+ * (the kernels perform the same fused operations in the same order), the
+ * statuses too.  Returns the number of paths compared. */
+static size_t same_on_paths(size_t n, size_t m, size_t p, const double *A, const double *B,
+                            const double *C, const double *D, size_t nw, const double *w)
+{
+    unsigned fl[3];
+    const char *name[3];
+    size_t np = kernel_paths(fl, name), blk = p * m;
+    rq_cplx *G[3] = {NULL, NULL, NULL};
+    double *rc[3] = {NULL, NULL, NULL};
+    rq_status st[3] = {RQ_OK, RQ_OK, RQ_OK};
+    for (size_t k = 0; k < np; k++) {
+        rq_frf_plan *pl;
+        assert_int_equal(rq_frf_plan_ss(n, m, p, A, n, B, n, C, p, D, p, fl[k], &pl), RQ_OK);
+        assert_string_equal(rq_frf_plan_kernels(pl), name[k]);
+        G[k] = malloc(nw * blk * sizeof **G);
+        rc[k] = malloc(nw * sizeof **rc);
+        memset(G[k], 0xA5, nw * blk * sizeof **G);
+        st[k] = rq_frf_eval_many(pl, nw, w, G[k], p, 2, rc[k]);
+        rq_frf_plan_free(pl);
+    }
+    assert_int_equal(st[0], RQ_OK);
+    assert_true(all_finite(nw * blk, G[0]));
+    for (size_t k = 1; k < np; k++) {
+        assert_int_equal(st[k], st[0]);
+        assert_memory_equal(G[k], G[0], nw * blk * sizeof **G);
+        assert_memory_equal(rc[k], rc[0], nw * sizeof **rc);
+    }
+    for (size_t k = 0; k < np; k++) {
+        free(G[k]);
+        free(rc[k]);
+    }
+    return np;
+}
+
+static void test_kernels_bitwise(void **state)
+{
+    (void)state;
+    rng_seed(11);
+    /* m = 1, 3, 4, 5, 13: mp = round4(m + 1) = 4, 4, 8, 8, 16, so one to four
+     * vector panels of the AVX kernels and the padding columns; n = 520, 61
+     * and 7 put the elimination's vector tails at every offset (j runs over
+     * 1..n-1) and 520 spans many blocks of RQ_FRF_NB; the block update takes a
+     * complex R, G = (C Q) X a real one; with and without D. */
+    const size_t ms[] = {1, 3, 4, 5, 13};
+    struct { size_t n, p; int dense; } pl[] = {{520, 6, 0}, {61, 5, 1}, {7, 3, 1}};
+    size_t nw = 5, paths = 0;
+    double *w = logspace(nw, 0.7, 60.0);
+    for (size_t c = 0; c < sizeof pl / sizeof *pl; c++) {
+        size_t n = pl[c].n, p = pl[c].p;
+        double *A;
+        if (pl[c].dense) {
+            A = rmat(n, n);
+            for (size_t i = 0; i < n * n; i++) A[i] /= sqrt((double)n);
+            for (size_t i = 0; i < n; i++) A[i + i * n] -= 1.5;
+        } else {
+            A = oscillators(n, 0.5, 80.0, 0.01, 0.04);
+        }
+        for (size_t k = 0; k < sizeof ms / sizeof *ms; k++) {
+            size_t m = ms[k];
+            double *B = rmat(n, m), *C = rmat(p, n), *D = rmat(p, m);
+            paths = same_on_paths(n, m, p, A, B, C, k % 2 ? D : NULL, nw, w);
+            rq_free(B);
+            rq_free(C);
+            rq_free(D);
+        }
+        if (pl[c].dense) rq_free(A);
+        else free(A);
+    }
+    print_message("kernels: %zu paths on this CPU give the same bits\n", paths);
+    free(w);
+}
+
+/* RQ_KERNEL picks the kernels of each new plan; a path the CPU lacks gives
+ * the best it has; anything else is auto.  The flags still win. */
+static void test_kernel_env(void **state)
+{
+    (void)state;
+    unsigned fl[3];
+    const char *name[3];
+    size_t np = kernel_paths(fl, name);
+    const char *best = name[np - 1];
+    struct { const char *env, *want; unsigned flags; } cs[] = {
+        {"portable", "portable", 0}, {"avx2", np > 1 ? "avx2" : "portable", 0},
+        {"avx512", best, 0},         {"auto", best, 0},
+        {"fast", best, 0},           {NULL, best, 0},
+        {"avx512", "portable", RQ_FRF_PORTABLE}, {"auto", np > 1 ? "avx2" : "portable", RQ_FRF_NO_AVX512},
+    };
+    double A = -1.0, B = 1.0, C = 1.0;
+    for (size_t i = 0; i < sizeof cs / sizeof *cs; i++) {
+        if (cs[i].env) assert_int_equal(setenv("RQ_KERNEL", cs[i].env, 1), 0);
+        else assert_int_equal(unsetenv("RQ_KERNEL"), 0);
+        rq_frf_plan *pl;
+        assert_int_equal(rq_frf_plan_ss(1, 1, 1, &A, 1, &B, 1, &C, 1, NULL, 1, cs[i].flags, &pl), RQ_OK);
+        assert_string_equal(rq_frf_plan_kernels(pl), cs[i].want);
+        rq_frf_plan_free(pl);
+    }
+    unsetenv("RQ_KERNEL");
+}
+
 /* ---- poles --------------------------------------------------------------------------- */
 
 static void test_on_pole(void **state)
@@ -735,6 +860,7 @@ int main(void)
         cmocka_unit_test(test_ss_vs_direct),       cmocka_unit_test(test_rcond_estimate),       cmocka_unit_test(test_ss_reducible),
         cmocka_unit_test(test_oscillator_closed_form), cmocka_unit_test(test_mck_vs_ss),
         cmocka_unit_test(test_modal_vs_mck),       cmocka_unit_test(test_threads_bitwise),
+        cmocka_unit_test(test_kernels_bitwise),    cmocka_unit_test(test_kernel_env),
         cmocka_unit_test(test_on_pole),            cmocka_unit_test(test_unstable_reported),
         cmocka_unit_test(test_bad_input),          cmocka_unit_test(test_alloc_failures),
     };
