@@ -8,8 +8,18 @@
  *
  * Conventions: functions are rq_<object>_<verb>; handles pair _new/_free and
  * _free(NULL) is a no-op.  Matrices are column-major with an explicit leading
- * dimension.  Diagnostics for bad input accumulate on an rq_session and are
- * printed by rq_session_print_diagnostics; the library never exits.
+ * dimension.  The library never exits.
+ *
+ * Errors.  A call that takes an rq_session reports through it, and only
+ * through it: bad input becomes diagnostics on the session (readable one by
+ * one with rq_session_diagnostic, or printed by
+ * rq_session_print_diagnostics), and a failure has a status and a message,
+ * rq_session_status and rq_session_errmsg (as sqlite3_errcode and
+ * sqlite3_errmsg do for a connection).  A call with no session reports
+ * through what it returns: its rq_status and, where it takes `char *err,
+ * size_t errlen`, a message written there with snprintf semantics (errlen 0:
+ * none).  The rq_atomic_* calls set errno.  Messages name the library's
+ * limits and settings ("the limit 'dofs'"), never a command-line flag.
  */
 #ifndef RIDEQ_H
 #define RIDEQ_H
@@ -132,22 +142,116 @@ typedef enum rq_limit {
     RQ_LIMIT_COUNT
 } rq_limit;
 
+/* The name of a limit in messages and settings: "file-bytes", "depth",
+ * "nodes", "alias-nodes", "expr-depth", "string-bytes", "elements", "dofs",
+ * "states", "matrix-entries", "csv-rows", "csv-cols" (static strings);
+ * NULL for a value that is no limit. */
+RQ_API const char *rq_limit_name(rq_limit which);
+
+/* A new session with the default limits (docs/robustness.md), or NULL when
+ * out of memory.  The caller owns it: free with rq_session_free, which
+ * frees everything the session lent (diagnostic strings included). */
 RQ_API rq_session *rq_session_new(void);
 RQ_API void rq_session_free(rq_session *s);
-/* Change a limit (value > 0); returns RQ_ERR_INPUT for an unknown limit. */
+/* Change a limit (value > 0).  RQ_ERR_INPUT for an unknown limit or a value
+ * not positive, recorded as the session's status. */
 RQ_API rq_status rq_session_set_limit(rq_session *s, rq_limit which, long long value);
+/* A limit's value (0 for an unknown limit). */
 RQ_API long long rq_session_limit(const rq_session *s, rq_limit which);
-/* Errors beyond this many are counted but not kept (default 20). */
+/* Errors beyond this many are counted but not kept (the setting
+ * "max-errors", default 20; n < 1 counts as 1). */
 RQ_API void rq_session_set_max_errors(rq_session *s, int n);
+/* Errors and warnings reported on s since it was made, kept or not (an
+ * out-of-memory counts as one error); rq_session_clear_diagnostics keeps
+ * them. */
 RQ_API int rq_session_error_count(const rq_session *s);
 RQ_API int rq_session_warning_count(const rq_session *s);
+
+/* The status of the session, like sqlite3_errcode: RQ_ERR_NOMEM once it ran
+ * out of memory (sticky: its diagnostics may be incomplete); else the
+ * status of the last call on s that failed, RQ_ERR_INPUT when only errors
+ * reported on s say so (a failing load, rq_session_report); RQ_OK when no
+ * call failed since the session was made or last cleared.  A call that
+ * succeeds leaves the status as it was. */
+RQ_API rq_status rq_session_status(const rq_session *s);
+/* The message that goes with rq_session_status, like sqlite3_errmsg: the
+ * message of the first error diagnostic kept on s when the last failure
+ * was reported as diagnostics, else that call's own message (e.g. "the
+ * plant has no channel 'q'"), else the status's name ("out of memory",
+ * "bad input"); "ok" when the status is RQ_OK.  Never NULL; the string is
+ * borrowed from s, valid until the next call on s. */
+RQ_API const char *rq_session_errmsg(const rq_session *s);
+
+/* ---- diagnostics as data ---- */
+/* Severity of a diagnostic.  Errors make the call that reported them fail;
+ * warnings do not. */
+typedef enum rq_severity { RQ_SEV_ERROR = 0, RQ_SEV_WARNING = 1 } rq_severity;
+
+/* One diagnostic, as rq_session_diagnostic fills it.  Every string is
+ * borrowed from the session: valid until the next call on s that adds or
+ * clears diagnostics (any call that reads input, rq_session_report,
+ * rq_session_clear_diagnostics) or frees s.  Copy what must outlive that. */
+typedef struct rq_diagnostic {
+    rq_severity severity;
+    const char *file;       /* the path as given, or a label such as
+                             * "--set PATH=VALUE"; NULL: no position at all */
+    int line, column;       /* 1-based, columns in characters (UTF-8 code
+                             * points); 0 when unknown */
+    int end_line, end_column; /* end of the range [start, end) shown by the
+                               * caret; 0 when unknown */
+    const char *code;       /* stable id of the kind of error, e.g.
+                             * "unknown-key", "too-many-dofs" (never NULL) */
+    const char *message;    /* lower case, no trailing period, no position */
+    const char *setting;    /* the limit (rq_limit_name) or request setting
+                             * ("fs_hz") the message names, so a front end can
+                             * say how to change it; NULL when none */
+    size_t nnotes;          /* notes, rq_session_diagnostic_note */
+} rq_diagnostic;
+
+/* A note on a diagnostic: its context ("while reading seat 'CBN2L'", with
+ * the position of what was being read) or a remark ("did you mean 'k'?",
+ * no position).  Strings borrowed as for rq_diagnostic. */
+typedef struct rq_diagnostic_note {
+    const char *message;
+    const char *file;       /* NULL when the note has no position */
+    int line, column;       /* 1-based; 0 when unknown */
+} rq_diagnostic_note;
+
+/* Diagnostics kept on s, in the order they were reported (errors past the
+ * max-errors cap are counted, not kept: rq_session_diagnostics_dropped). */
+RQ_API size_t rq_session_diagnostic_count(const rq_session *s);
+/* Fill *d with diagnostic i (0-based).  0 on success, -1 (d untouched)
+ * when i >= rq_session_diagnostic_count(s). */
+RQ_API int rq_session_diagnostic(const rq_session *s, size_t i, rq_diagnostic *d);
+/* Fill *n with note k of diagnostic i, in the order they are printed (the
+ * context first when there is one).  0 on success, -1 (n untouched) when i
+ * or k is out of range. */
+RQ_API int rq_session_diagnostic_note(const rq_session *s, size_t i, size_t k, rq_diagnostic_note *n);
+/* Errors counted but not kept because of the max-errors cap. */
+RQ_API int rq_session_diagnostics_dropped(const rq_session *s);
+/* Render diagnostic i as rq_session_print_diagnostics prints it (its
+ * position, severity and message, the source line with a caret, its
+ * notes, each line ending in '\n'; color != 0 adds ANSI colours) into buf,
+ * with snprintf's semantics: at most size - 1 bytes and a NUL (buf may be
+ * NULL when size is 0); returns the length of the whole text, so a caller
+ * whose buffer was too small can call again with that length + 1.  Returns
+ * 0 (buf "" when size > 0) for an i out of range.  Not safe to call on one
+ * session from two threads at once (it keeps a cache of line starts in s). */
+RQ_API size_t rq_session_diagnostic_render(const rq_session *s, size_t i, char *buf, size_t size, int color);
 /* Print every diagnostic GCC-style: "file:line:col: error: message", the
- * source line, a caret, then notes.  color != 0 adds ANSI colours. */
+ * source line, a caret, then notes (each as rq_session_diagnostic_render
+ * gives it), then a note when errors were dropped at the max-errors cap
+ * and an error when the session ran out of memory.  color != 0 adds ANSI
+ * colours. */
 RQ_API void rq_session_print_diagnostics(const rq_session *s, FILE *out, int color);
-/* Forget printed diagnostics (counts are kept). */
+/* Forget the diagnostics and the failure of the last failing call, so the
+ * status is RQ_OK again unless the session ran out of memory; the error and
+ * warning counts are kept.  Ends the life of every string lent by
+ * rq_session_diagnostic and rq_session_errmsg. */
 RQ_API void rq_session_clear_diagnostics(rq_session *s);
 /* Report an error that has no source position (e.g. a missing file given on
- * the command line); message is printf-style. */
+ * the command line); message is printf-style.  The session's status becomes
+ * RQ_ERR_INPUT. */
 RQ_API void rq_session_report(rq_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* Load, validate and resolve one file of any kind (the work of `rideq

@@ -164,7 +164,7 @@ rq_status rq_session_set_override_arg(rq_session *s, const char *study_path, con
     rq_span sp = {{label, 0, 0}, {label, 0, 0}};
     const char *eq = strchr(arg, '=');
     if (!eq || eq == arg || !eq[1]) {
-        rq_diag *d = rq_error(s, sp, "override-arg", "expected PATH=VALUE, e.g. --set device.msa_fl.m_b=20");
+        rq_diag *d = rq_error(s, sp, "override-arg", "expected PATH=VALUE, e.g. device.msa_fl.m_b=20");
         (void)d;
         return RQ_ERR_INPUT;
     }

@@ -103,15 +103,71 @@ int rq_cli_color(void)
     return isatty(2) && !(nc && *nc);
 }
 
-int rq_cli_finish(rq_session *s)
+/* How to change a setting the library names (rq_diagnostic.setting) from
+ * this command line: the library speaks of limits and settings, the
+ * command adds its flags. */
+static void flag_note(const char *setting, char *out, size_t size)
 {
-    rq_session_print_diagnostics(s, stderr, rq_cli_color());
-    return rq_session_error_count(s) ? 2 : 0;
+    static const struct {
+        const char *setting, *note;
+    } notes[] = {
+        {"fs_hz", "give the rate with --fs FS"},
+        {"axis_column", "choose them with --axis x=COLUMN"},
+        {"override_column", "set with --weighting COLUMN=W"},
+    };
+    out[0] = '\0';
+    if (!setting) return;
+    for (int k = 0; k < RQ_LIMIT_COUNT; k++)
+        if (!strcmp(setting, rq_limit_name((rq_limit)k))) {
+            snprintf(out, size, "note: raise it with --limit %s=N\n", setting);
+            return;
+        }
+    for (size_t k = 0; k < sizeof notes / sizeof notes[0]; k++)
+        if (!strcmp(setting, notes[k].setting)) {
+            snprintf(out, size, "note: %s\n", notes[k].note);
+            return;
+        }
 }
 
-static const char *const limit_names[RQ_LIMIT_COUNT] = {
-    "file-bytes", "depth",  "nodes",          "alias-nodes", "expr-depth", "string-bytes",
-    "elements",   "dofs",   "states",         "matrix-entries", "csv-rows", "csv-cols"};
+/* Each diagnostic as the library renders it, then the flag that changes
+ * what it names; written at once per diagnostic (stderr is unbuffered). */
+static void print_diagnostics(const rq_session *s, FILE *out, int color)
+{
+    char small[4096], *big = NULL, note[160];
+    size_t n = rq_session_diagnostic_count(s);
+    for (size_t i = 0; i < n; i++) {
+        rq_diagnostic d;
+        if (rq_session_diagnostic(s, i, &d) != 0) continue;
+        flag_note(d.setting, note, sizeof note);
+        size_t len = rq_session_diagnostic_render(s, i, small, sizeof small, color);
+        char *text = small;
+        if (len + strlen(note) >= sizeof small) {
+            char *nb = realloc(big, len + strlen(note) + 1);
+            if (!nb) { /* the diagnostic alone, in pieces */
+                fputs(small, out);
+                fputs(note, out);
+                continue;
+            }
+            big = nb;
+            rq_session_diagnostic_render(s, i, big, len + 1, color);
+            text = big;
+        }
+        memcpy(text + len, note, strlen(note) + 1);
+        fwrite(text, 1, strlen(text), out);
+    }
+    free(big);
+    int dropped = rq_session_diagnostics_dropped(s);
+    if (dropped)
+        fprintf(out, "rideq: note: %d more error%s not shown (raise the cap with --max-errors)\n", dropped,
+                dropped == 1 ? "" : "s");
+    if (rq_session_status(s) == RQ_ERR_NOMEM) fprintf(out, "rideq: error: out of memory\n");
+}
+
+int rq_cli_finish(rq_session *s)
+{
+    print_diagnostics(s, stderr, rq_cli_color());
+    return rq_session_error_count(s) ? 2 : 0;
+}
 
 const char rq_cli_limits_help[] =
     "input limits (each a positioned error with exit 2 when exceeded):\n"
@@ -153,9 +209,10 @@ int rq_cli_limits_option(rq_cli_limits *l, int argc, char **argv, int *i, const 
         if (!v) return -1;
         const char *eq = strchr(v, '=');
         for (int k = 0; eq && k < RQ_LIMIT_COUNT; k++) {
-            if (strlen(limit_names[k]) == (size_t)(eq - v) && !strncmp(v, limit_names[k], (size_t)(eq - v))) {
+            const char *name = rq_limit_name((rq_limit)k);
+            if (strlen(name) == (size_t)(eq - v) && !strncmp(v, name, (size_t)(eq - v))) {
                 if (rq_cli_parse_double(eq + 1, &d) || d < 1 || d > 9e15 || d != floor(d)) {
-                    rq_cli_usage_error(usage, "--limit %s needs a positive integer", limit_names[k]);
+                    rq_cli_usage_error(usage, "--limit %s needs a positive integer", name);
                     return -1;
                 }
                 l->value[k] = (long long)d;

@@ -10,6 +10,12 @@
  *
  * Columns are 1-based and count characters (UTF-8 code points), as libyaml
  * marks do.  Out-of-memory while reporting sets the session's sticky flag.
+ *
+ * The same diagnostics are readable as data (rq_session_diagnostic and its
+ * notes) and one by one as text (rq_session_diagnostic_render), which is
+ * what rq_session_print_diagnostics prints; a front end that wants to add
+ * its own notes (the CLI's flags, from rq_diagnostic.setting) renders them
+ * itself.
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -114,6 +120,16 @@ void rq_diag_context(rq_session *s, rq_diag *d, rq_span ctx, const char *fmt, ..
     va_end(ap);
     d->ctx = ctx;
     d->ctx_msg = msg;
+}
+
+void rq_diag_setting(rq_diag *d, const char *setting)
+{
+    if (d) d->setting = setting;
+}
+
+void rq_diag_limit(rq_diag *d, rq_limit which)
+{
+    rq_diag_setting(d, rq_limit_name(which));
 }
 
 /* Levenshtein distance, capped: returns a value > cap as soon as it is sure. */
@@ -309,10 +325,53 @@ static void print_one(const rq_session *s, const rq_diag *d, FILE *out, line_cac
     for (int k = 0; k < d->nnotes; k++) fprintf(out, "note: %s\n", d->notes[k]);
 }
 
+/* The session's line cache, made on first use; a rendering without memory
+ * for it uses the caller's empty one (and scans lines instead).  The cache
+ * is not part of the session's observable state: rendering through a const
+ * session may fill it. */
+static line_cache *cache_of(const rq_session *cs, line_cache *fallback)
+{
+    rq_session *s = (rq_session *)cs;
+    if (!s->lines) s->lines = rq_calloc(1, sizeof *s->lines);
+    if (s->lines) return s->lines;
+    memset(fallback, 0, sizeof *fallback);
+    return fallback;
+}
+
+void rq_diag_cache_free(rq_session *s)
+{
+    if (!s->lines) return;
+    line_cache_free(s->lines);
+    rq_free(s->lines);
+    s->lines = NULL;
+}
+
+size_t rq_session_diagnostic_render(const rq_session *s, size_t i, char *buf, size_t size, int color)
+{
+    if (size) buf[0] = '\0';
+    if (i >= (size_t)s->ndiags) return 0;
+    line_cache local, *lc = cache_of(s, &local);
+    char *text = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&text, &len);
+    if (mem) print_one(s, s->diags[i], mem, lc, color);
+    if (lc == &local) line_cache_free(&local);
+    if (!mem || fclose(mem) != 0 || !text) {
+        free(text);
+        return 0;
+    }
+    if (size) {
+        size_t n = len < size - 1 ? len : size - 1;
+        memcpy(buf, text, n);
+        buf[n] = '\0';
+    }
+    free(text);
+    return len;
+}
+
 void rq_session_print_diagnostics(const rq_session *s, FILE *out, int color)
 {
-    line_cache lc;
-    memset(&lc, 0, sizeof lc);
+    line_cache local, *lc = cache_of(s, &local);
     for (int i = 0; i < s->ndiags; i++) {
         /* each diagnostic is rendered in memory and written at once: stderr
          * is unbuffered, and character-by-character writes of thousands of
@@ -320,22 +379,70 @@ void rq_session_print_diagnostics(const rq_session *s, FILE *out, int color)
         char *buf = NULL;
         size_t len = 0;
         FILE *mem = open_memstream(&buf, &len);
-        print_one(s, s->diags[i], mem ? mem : out, &lc, color);
+        print_one(s, s->diags[i], mem ? mem : out, lc, color);
         if (mem) {
             if (fclose(mem) == 0 && buf) fwrite(buf, 1, len, out);
-            else print_one(s, s->diags[i], out, &lc, color);
+            else print_one(s, s->diags[i], out, lc, color);
             free(buf);
         }
     }
-    line_cache_free(&lc);
+    if (lc == &local) line_cache_free(&local);
     if (s->dropped)
-        fprintf(out, "rideq: note: %d more error%s not shown (raise the cap with --max-errors)\n",
-                s->dropped, s->dropped == 1 ? "" : "s");
+        fprintf(out, "rideq: note: %d more error%s not shown (max-errors %d)\n", s->dropped,
+                s->dropped == 1 ? "" : "s", s->max_errors);
     if (s->oom) fprintf(out, "rideq: error: out of memory\n");
+}
+
+/* ---- diagnostics as data ------------------------------------------------ */
+
+size_t rq_session_diagnostic_count(const rq_session *s) { return (size_t)s->ndiags; }
+
+int rq_session_diagnostics_dropped(const rq_session *s) { return s->dropped; }
+
+int rq_session_diagnostic(const rq_session *s, size_t i, rq_diagnostic *d)
+{
+    if (i >= (size_t)s->ndiags) return -1;
+    const rq_diag *g = s->diags[i];
+    d->severity = g->severity;
+    d->file = g->span.start.file;
+    d->line = g->span.start.line > 0 ? g->span.start.line : 0;
+    d->column = d->line && g->span.start.col > 0 ? g->span.start.col : 0;
+    d->end_line = d->line && g->span.end.line > 0 ? g->span.end.line : 0;
+    d->end_column = d->end_line && g->span.end.col > 0 ? g->span.end.col : 0;
+    d->code = g->code ? g->code : "";
+    d->message = g->msg;
+    d->setting = g->setting;
+    d->nnotes = (size_t)g->nnotes + (g->ctx_msg ? 1 : 0);
+    return 0;
+}
+
+int rq_session_diagnostic_note(const rq_session *s, size_t i, size_t k, rq_diagnostic_note *n)
+{
+    if (i >= (size_t)s->ndiags) return -1;
+    const rq_diag *g = s->diags[i];
+    if (g->ctx_msg) {
+        if (k == 0) {
+            n->message = g->ctx_msg;
+            n->file = g->ctx.start.file;
+            n->line = g->ctx.start.line > 0 ? g->ctx.start.line : 0;
+            n->column = n->line && g->ctx.start.col > 0 ? g->ctx.start.col : 0;
+            return 0;
+        }
+        k--;
+    }
+    if (k >= (size_t)g->nnotes) return -1;
+    n->message = g->notes[k];
+    n->file = NULL;
+    n->line = n->column = 0;
+    return 0;
 }
 
 void rq_session_clear_diagnostics(rq_session *s)
 {
     s->ndiags = 0;
     s->dropped = 0;
+    s->cleared_nerrors = s->nerrors;
+    s->status = RQ_OK;
+    rq_free(s->failmsg);
+    s->failmsg = NULL;
 }

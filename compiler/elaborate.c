@@ -514,8 +514,8 @@ static void read_elements(elab *e)
     long long maxel = rq_session_limit(e->s, RQ_LIMIT_ELEMENTS);
     if ((long long)els->n > maxel) {
         rq_diag *d = rq_error(e->s, els->items[maxel]->span, "too-many-elements",
-                              "more than %lld elements in one network (raise the limit with --limit elements=N)",
-                              maxel);
+                              "more than %lld elements in one network (the limit 'elements')", maxel);
+        rq_diag_limit(d, RQ_LIMIT_ELEMENTS);
         rq_diag_note(e->s, d, "the network has %zu elements", els->n);
         return;
     }
@@ -695,8 +695,9 @@ static void assemble(elab *e)
         const rq_pair *nodes = rq_map_pair(e->doc->root, "nodes");
         rq_diag *d = rq_error(e->s, nodes ? nodes->key->span : e->doc->root->span, "too-many-dofs",
                               "the network has %zu degrees of freedom, more than the limit of %lld "
-                              "(raise it with --limit dofs=N)",
+                              "(the limit 'dofs')",
                               n, maxdof);
+        rq_diag_limit(d, RQ_LIMIT_DOFS);
         rq_diag_note(e->s, d, "its mass, damping and stiffness matrices are dense: %.3g MB each",
                      (double)n * (double)n * 8e-6);
         return;

@@ -37,8 +37,7 @@ extern const rq_span rq_nospan; /* file == NULL: a diagnostic without position *
 
 /* ---- diagnostics (diag.c) --------------------------------------------- */
 
-typedef enum { RQ_SEV_ERROR, RQ_SEV_WARNING } rq_severity;
-
+/* rq_severity is public (rideq.h): rq_diagnostic carries it. */
 #define RQ_DIAG_MAX_NOTES 4
 
 typedef struct rq_diag {
@@ -50,6 +49,7 @@ typedef struct rq_diag {
     const char *msg;
     const char *notes[RQ_DIAG_MAX_NOTES];
     int nnotes;
+    const char *setting;   /* the limit or setting the message names (static), or NULL */
 } rq_diag;
 
 /* Report an error/warning at span; printf-style message, lower case, no
@@ -66,6 +66,12 @@ void rq_diag_note(rq_session *s, rq_diag *d, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void rq_diag_context(rq_session *s, rq_diag *d, rq_span ctx, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
+/* Say which limit (rq_limit_name) or request setting ("fs_hz") d is about,
+ * so that a front end can add how to change it (the CLI: its flag); the
+ * message itself names the limit or setting, never a flag.  setting must be
+ * a static string.  No-op when d is NULL. */
+void rq_diag_setting(rq_diag *d, const char *setting);
+void rq_diag_limit(rq_diag *d, rq_limit which);
 /* Add "did you mean 'x'?" when a candidate is close to word (edit distance). */
 void rq_diag_suggest(rq_session *s, rq_diag *d, const char *word,
                      const char *const *cands, size_t ncands);
@@ -244,7 +250,22 @@ struct rq_session {
     int include_depth;
     void *schema_cache;   /* validate.c: parsed schema files */
     struct rq_ovr_table *ovr; /* batch.c: parameter overrides (NULL: none) */
+    /* rq_session_status / rq_session_errmsg (session.c) */
+    rq_status status;     /* of the last failing call recorded by rq_session_fail */
+    char *failmsg;        /* its own message (malloc'ed), NULL: see the diagnostics */
+    int fail_nerrors;     /* nerrors when it was recorded */
+    int cleared_nerrors;  /* nerrors at the last rq_session_clear_diagnostics */
+    struct line_cache *lines; /* diag.c: line starts of sources being rendered */
 };
+
+/* Record that a public call on s failed with status st and, when msg is
+ * not NULL or empty, with that message of its own (copied); a call whose
+ * errors are diagnostics on s passes NULL.  Returns st, so that a call can
+ * end with `return rq_session_fail(s, rc, err);`; st == RQ_OK records
+ * nothing. */
+rq_status rq_session_fail(rq_session *s, rq_status st, const char *msg);
+/* Free what diag.c keeps for rendering (the line cache); rq_session_free. */
+void rq_diag_cache_free(rq_session *s);
 
 /* Arena helpers bound to the session; they set s->oom on failure. */
 void *rq_salloc(rq_session *s, size_t n);

@@ -241,9 +241,10 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
     size_t k = split(line, n, c->delim, NULL, 0); /* count only */
     long long maxcols = rq_session_limit(c->s, RQ_LIMIT_CSV_COLS);
     if ((long long)k > maxcols) {
-        rq_error(c->s, at(c, lineno, 1), "csv-header",
-                 "%zu columns in the header, more than the limit of %lld (raise it with --limit csv-cols=N)", k,
-                 maxcols);
+        rq_diag *d = rq_error(c->s, at(c, lineno, 1), "csv-header",
+                              "%zu columns in the header, more than the limit of %lld (the limit 'csv-cols')", k,
+                              maxcols);
+        rq_diag_limit(d, RQ_LIMIT_CSV_COLS);
         return -1;
     }
     field *fl = rq_malloc(k * sizeof *fl);
@@ -303,8 +304,9 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
     }
     if (!found) {
         rq_diag *d = rq_error(c->s, at(c, lineno, 1), "csv-column",
-                              "no acceleration columns: name them x, y, z (or ax, ay, az) or give "
-                              "--axis x=COLUMN");
+                              "no acceleration columns: name them x, y, z (or ax, ay, az) or choose the "
+                              "column of each axis");
+        rq_diag_setting(d, "axis_column"); /* rq_iso_rate_request.axis_column */
         rq_diag_note(c->s, d, "columns: %s", cols);
         return -1;
     }
@@ -338,7 +340,8 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
         }
         if (tc < 0) {
             rq_diag *d = rq_error(c->s, at(c, lineno, 1), "csv-rate",
-                                  "no sampling rate: give --fs or a time column (t, time or time_s)");
+                                  "no sampling rate: give the rate or a time column (t, time or time_s)");
+            rq_diag_setting(d, "fs_hz"); /* rq_iso_rate_request.fs_hz */
             rq_diag_note(c->s, d, "columns: %s", cols);
             return -1;
         }
@@ -390,8 +393,9 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
     }
     for (size_t o = 0; o < req->noverrides && o < RQ_ISO_MAX_CHANNELS; o++)
         if (!used_override[o]) {
-            rq_session_report(c->s, "--weighting: '%s' is not a rated axis or column",
-                              req->override_column[o] ? req->override_column[o] : "");
+            rq_diag *d = rq_error(c->s, rq_nospan, "report", "weighting override: '%s' is not a rated axis or column",
+                                  req->override_column[o] ? req->override_column[o] : "");
+            rq_diag_setting(d, "override_column"); /* rq_iso_rate_request.override_column */
             return -1;
         }
     /* motion sickness needs Wf on z: rate it alongside unless z already is */
@@ -712,8 +716,9 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
                 continue;
             }
             if (++rows > maxrows) {
-                rq_error(s, at(c, lineno, 1), "csv-rows",
-                         "more than %lld data rows (raise the limit with --limit csv-rows=N)", maxrows);
+                rq_diag *d = rq_error(s, at(c, lineno, 1), "csv-rows", "more than %lld data rows (the limit 'csv-rows')",
+                                      maxrows);
+                rq_diag_limit(d, RQ_LIMIT_CSV_ROWS);
                 break;
             }
             if (req->progress && rows % PROGRESS_ROWS == 0)

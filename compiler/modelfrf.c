@@ -117,7 +117,7 @@ rq_status rq_model_frf(rq_session *s, const char *path, const char *config, size
     int blas = rq_hess_blas_threads(1);
     rq_status rc = model_frf(s, path, config, ndrive, drive, nf, f_hz, out, err, errlen);
     if (blas > 0) rq_hess_blas_threads(blas);
-    return rc;
+    return rq_session_fail(s, rc, errlen ? err : NULL); /* err's message is the session's too */
 }
 
 static rq_status model_frf(rq_session *s, const char *path, const char *config, size_t ndrive,
@@ -125,7 +125,7 @@ static rq_status model_frf(rq_session *s, const char *path, const char *config, 
                            size_t errlen)
 {
     *out = NULL;
-    err[0] = '\0';
+    if (errlen) err[0] = '\0';
     rq_doc *doc = rq_doc_load(s, path, NULL, NULL, NULL, rq_nospan);
     if (!doc) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
     rq_status rc = RQ_ERR_NOMEM;

@@ -243,7 +243,7 @@ static int operating_point(rq_session *s, const rq_doc *doc, const rq_node *at, 
         rq_diag_context(s, d, g->decl->val->span, "the grid of '%s'", name);
         /* the param's value came from elsewhere: a `use:` file, a sweep */
         if (!an && where != g->decl->key && (where->type == RQ_INT || where->type == RQ_FLOAT) && where->num != g->xq)
-            rq_diag_note(s, d, "the param '%s' is overridden (by a file that uses this one, a sweep or --set); this file gives %.15g",
+            rq_diag_note(s, d, "the param '%s' is overridden (by a file that uses this one, a sweep or a parameter override); this file gives %.15g",
                          name, where->num);
         rq_diag_note(s, d, "a parametric plant is not extrapolated: add models covering the operating points needed");
         return -1;

@@ -53,7 +53,7 @@ static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const
     }
     const char *path = rq_path_join(s, doc->path, n->text);
     if (!path) return -1;
-    rq_read_err e = {0, 0, ""};
+    rq_read_err e = {0, 0, "", 0};
     size_t len = strlen(path);
     int rc;
     if (len > 4 && !strcmp(path + len - 4, ".mtx")) rc = rq_matrix_read_mtx(path, m, &e);
@@ -69,8 +69,10 @@ static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const
             rq_span sp = {{path, e.line, e.col > 0 ? e.col : 1}, {path, e.line, (e.col > 0 ? e.col : 1) + 1}};
             rq_diag *d = rq_error(s, sp, "matrix", "%s", e.msg);
             rq_diag_context(s, d, n->span, "while reading matrix %s", what);
+            if (e.over_limit) rq_diag_limit(d, RQ_LIMIT_MATRIX_ENTRIES);
         } else {
-            rq_error(s, n->span, "matrix", "%s: %s", what, e.msg);
+            rq_diag *d = rq_error(s, n->span, "matrix", "%s: %s", what, e.msg);
+            if (e.over_limit) rq_diag_limit(d, RQ_LIMIT_MATRIX_ENTRIES);
         }
         return -1;
     }
@@ -119,10 +121,11 @@ int rq_plant_ss_read(rq_session *s, const rq_doc *doc, const rq_node *src, rq_ma
         rq_data_file_add(s, path);
         for (int k = 0; k < 4; k++) {
             const rq_node *vn = rq_map_get(vars, names[k]);
-            rq_read_err e = {0, 0, ""};
+            rq_read_err e = {0, 0, "", 0};
             if (rq_matrix_read_mat(path, vn ? vn->text : names[k], &m[k], &e) != 0) {
                 if (k == 3 && !vn && strstr(e.msg, "no variable")) continue; /* D optional */
-                rq_error(s, (vn ? vn : mat)->span, "matrix", "%s", e.msg);
+                rq_diag *d = rq_error(s, (vn ? vn : mat)->span, "matrix", "%s", e.msg);
+                if (e.over_limit) rq_diag_limit(d, RQ_LIMIT_MATRIX_ENTRIES);
                 return -1;
             }
         }
@@ -162,8 +165,9 @@ int rq_plant_ss_check(rq_session *s, const rq_node *src, const rq_matrix m[4], s
     }
     long long maxn = rq_session_limit(s, RQ_LIMIT_STATES);
     if ((long long)n > maxn) {
-        rq_error(s, rq_plant_ss_where(src, "A")->span, "too-many-states",
-                 "the plant has %zu states, more than the limit of %lld (raise it with --limit states=N)", n, maxn);
+        rq_diag *d = rq_error(s, rq_plant_ss_where(src, "A")->span, "too-many-states",
+                              "the plant has %zu states, more than the limit of %lld (the limit 'states')", n, maxn);
+        rq_diag_limit(d, RQ_LIMIT_STATES);
         return -1;
     }
     if (check_dims(s, rq_plant_ss_where(src, "B"), "B", &m[1], n, nin) ||
@@ -391,9 +395,10 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
     /* a modal plant is 2 nm states once coupled */
     long long maxn = rq_session_limit(s, RQ_LIMIT_STATES);
     if ((long long)nm > maxn / 2) {
-        rq_error(s, fn->span, "too-many-states",
-                 "%zu modes make %zu states, more than the limit of %lld (raise it with --limit states=N)", nm, 2 * nm,
-                 maxn);
+        rq_diag *d = rq_error(s, fn->span, "too-many-states",
+                              "%zu modes make %zu states, more than the limit of %lld (the limit 'states')", nm,
+                              2 * nm, maxn);
+        rq_diag_limit(d, RQ_LIMIT_STATES);
         goto done;
     }
     if (read_matrix(s, doc, sh, "shapes", &S) != 0) goto done;
@@ -542,8 +547,20 @@ static int write_plant_yaml(const char *path, const rq_plant *p, const char *fro
     return rq_atomic_commit(&a);
 }
 
+static rq_status plant_export(rq_session *s, const char *plant_path, const char *out_path, const char *channels,
+                              int v73, char *err, size_t errlen);
+
+/* The export's failures, in err, are the session's too (rq_session_errmsg). */
 rq_status rq_plant_export(rq_session *s, const char *plant_path, const char *out_path, const char *channels, int v73,
                           char *err, size_t errlen)
+{
+    if (errlen) err[0] = '\0';
+    rq_status rc = plant_export(s, plant_path, out_path, channels, v73, err, errlen);
+    return rq_session_fail(s, rc, errlen ? err : NULL);
+}
+
+static rq_status plant_export(rq_session *s, const char *plant_path, const char *out_path, const char *channels,
+                              int v73, char *err, size_t errlen)
 {
     rq_plant *p = NULL;
     rq_status rc = rq_plant_load(s, plant_path, rq_nospan, &p);

@@ -1,10 +1,13 @@
 /*
- * session.c — the compilation context: arena, limits, source texts, and the
- * public rq_check_file entry point that runs load -> validate -> resolve ->
- * kind checks for one file.
+ * session.c — the compilation context: arena, limits, source texts, the
+ * session's status and last message (rq_session_status/errmsg, the one
+ * error mechanism of a session: see rideq.h), and the public rq_check_file
+ * entry point that runs load -> validate -> resolve -> kind checks for one
+ * file.
  */
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "front.h"
@@ -40,14 +43,37 @@ rq_session *rq_session_new(void)
 void rq_session_free(rq_session *s)
 {
     if (!s) return;
+    rq_diag_cache_free(s);
+    rq_free(s->failmsg);
     rq_free(s->diags);
     rq_arena_free(s->arena);
     rq_free(s);
 }
 
+/* The names users see, in messages ("the limit 'dofs'") and settings. */
+static const char *const limit_names[RQ_LIMIT_COUNT] = {
+    [RQ_LIMIT_FILE_BYTES] = "file-bytes",   [RQ_LIMIT_DEPTH] = "depth",
+    [RQ_LIMIT_NODES] = "nodes",             [RQ_LIMIT_ALIAS_NODES] = "alias-nodes",
+    [RQ_LIMIT_EXPR_DEPTH] = "expr-depth",   [RQ_LIMIT_STRING] = "string-bytes",
+    [RQ_LIMIT_ELEMENTS] = "elements",       [RQ_LIMIT_DOFS] = "dofs",
+    [RQ_LIMIT_STATES] = "states",           [RQ_LIMIT_MATRIX_ENTRIES] = "matrix-entries",
+    [RQ_LIMIT_CSV_ROWS] = "csv-rows",       [RQ_LIMIT_CSV_COLS] = "csv-cols",
+};
+
+const char *rq_limit_name(rq_limit which)
+{
+    return (int)which >= 0 && which < RQ_LIMIT_COUNT ? limit_names[which] : NULL;
+}
+
 rq_status rq_session_set_limit(rq_session *s, rq_limit which, long long value)
 {
-    if ((int)which < 0 || which >= RQ_LIMIT_COUNT || value <= 0) return RQ_ERR_INPUT;
+    if ((int)which < 0 || which >= RQ_LIMIT_COUNT)
+        return rq_session_fail(s, RQ_ERR_INPUT, "unknown limit");
+    if (value <= 0) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "the limit '%s' must be positive, got %lld", limit_names[which], value);
+        return rq_session_fail(s, RQ_ERR_INPUT, msg);
+    }
     s->limit[which] = value;
     /* the matrix readers take no session: their bound is process-wide */
     if (which == RQ_LIMIT_MATRIX_ENTRIES) rq_matrix_set_max_entries((size_t)value);
@@ -63,6 +89,50 @@ long long rq_session_limit(const rq_session *s, rq_limit which)
 void rq_session_set_max_errors(rq_session *s, int n) { s->max_errors = n > 0 ? n : 1; }
 int rq_session_error_count(const rq_session *s) { return s->nerrors + (s->oom ? 1 : 0); }
 int rq_session_warning_count(const rq_session *s) { return s->nwarnings; }
+
+/* ---- status and last message ------------------------------------------- */
+
+rq_status rq_session_fail(rq_session *s, rq_status st, const char *msg)
+{
+    if (st == RQ_OK) return st;
+    rq_free(s->failmsg);
+    s->failmsg = NULL;
+    if (msg && *msg) {
+        size_t n = strlen(msg);
+        s->failmsg = rq_malloc(n + 1);
+        if (s->failmsg) memcpy(s->failmsg, msg, n + 1);
+        else s->oom = 1;
+    }
+    s->status = st;
+    s->fail_nerrors = s->nerrors;
+    return st;
+}
+
+/* Errors reported since the last failure recorded (or the last clear):
+ * they are the newer news. */
+static int newer_errors(const rq_session *s)
+{
+    int mark = s->status != RQ_OK ? s->fail_nerrors : s->cleared_nerrors;
+    return s->nerrors > mark;
+}
+
+rq_status rq_session_status(const rq_session *s)
+{
+    if (s->oom) return RQ_ERR_NOMEM;
+    if (s->status != RQ_OK && !newer_errors(s)) return s->status;
+    if (s->nerrors > s->cleared_nerrors) return RQ_ERR_INPUT;
+    return RQ_OK;
+}
+
+const char *rq_session_errmsg(const rq_session *s)
+{
+    rq_status st = rq_session_status(s);
+    if (st == RQ_ERR_NOMEM || st == RQ_OK) return rq_status_string(st);
+    if (st == s->status && s->failmsg && !newer_errors(s)) return s->failmsg;
+    for (int i = 0; i < s->ndiags; i++)
+        if (s->diags[i]->severity == RQ_SEV_ERROR) return s->diags[i]->msg;
+    return rq_status_string(st);
+}
 
 void *rq_salloc(rq_session *s, size_t n)
 {
@@ -142,6 +212,6 @@ rq_status rq_check_file(rq_session *s, const char *path)
         else rq_kind_check_study(s, doc);
         if (rq_session_error_count(s) == 0) rq_scope_warn_unused(s, doc->scope);
     }
-    if (s->oom) return RQ_ERR_NOMEM;
-    return rq_session_error_count(s) ? RQ_ERR_INPUT : RQ_OK;
+    if (s->oom) return rq_session_fail(s, RQ_ERR_NOMEM, NULL);
+    return rq_session_fail(s, rq_session_error_count(s) ? RQ_ERR_INPUT : RQ_OK, NULL);
 }

@@ -31,7 +31,7 @@
 #include <matio.h>
 
 static atomic_size_t max_entries = RQ_MATRIX_MAX_ENTRIES;
-#define RAISE " (raise it with --limit matrix-entries=N)"
+#define RAISE " (the limit 'matrix-entries')"
 
 size_t rq_matrix_set_max_entries(size_t n)
 {
@@ -55,6 +55,7 @@ __attribute__((format(printf, 4, 5))) static void set_err(rq_read_err *e, long l
     if (!e) return;
     e->line = line > 0 && line < 2147483647L ? (int)line : 0;
     e->col = col > 0 && col < 2147483647L ? (int)col : 0;
+    e->over_limit = 0;
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(e->msg, sizeof e->msg, fmt, ap);
@@ -318,6 +319,7 @@ rq_status rq_matrix_read_mtx(const char *path, rq_matrix *out, rq_read_err *err)
     if (!size_ok(M, N)) {
         set_err(err, size_line, 1, "a %zu x %zu matrix exceeds the limit of %zu entries" RAISE, M, N,
                 rq_matrix_max_entries());
+        if (err) err->over_limit = 1;
         goto fail;
     }
     if (sym != SYM_GENERAL && M != N) {
@@ -518,8 +520,9 @@ rq_status rq_matrix_read_csv(const char *path, rq_matrix *out, rq_read_err *err)
             /* grow the row-major store */
             size_t need = rows * (rows ? cols : 0) + count + 1;
             if (need > rq_matrix_max_entries()) {
-                set_err(err, r.line, (long)fs + 1, "more than the limit of %zu entries",
+                set_err(err, r.line, (long)fs + 1, "more than the limit of %zu entries" RAISE,
                         rq_matrix_max_entries());
+                if (err) err->over_limit = 1;
                 goto fail;
             }
             if (need > cap) {
@@ -678,6 +681,7 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, rq_matrix *out,
     if (mv->rank == 2 && !size_ok(mv->dims[0], mv->dims[1])) {
         set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
                 var, mv->dims[0], mv->dims[1], rq_matrix_max_entries());
+        if (err) err->over_limit = 1;
         goto done;
     }
     Mat_VarFree(mv);
@@ -699,6 +703,7 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, rq_matrix *out,
     if (!size_ok(M, N)) {
         set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
                 var, M, N, rq_matrix_max_entries());
+        if (err) err->over_limit = 1;
         goto done;
     }
     if (M * N > 0 && !(v = rq_calloc(M * N, sizeof *v))) {

@@ -34,6 +34,7 @@ typedef struct rq_matrix {
 typedef struct rq_read_err {
     int line, col; /* 1-based position in the file when meaningful, 0 otherwise */
     char msg[256]; /* lower case, no trailing period */
+    int over_limit; /* the error is the limit 'matrix-entries' exceeded */
 } rq_read_err;
 
 /* Process-wide limit for all readers (n >= 1; returns the previous value).

@@ -34,6 +34,10 @@ for cmd in check compile; do
   expect 2 'chain.yaml:4:1: error: the network has 7 degrees of freedom, more than the limit of 6' \
     "$R" $cmd --limit dofs=6 "$T/chain.yaml"
 done
+# the library names the limit, the command its flag
+expect 2 "the limit of 6 \\(the limit 'dofs'\\)" "$R" check --limit dofs=6 "$T/chain.yaml"
+expect 2 '^note: raise it with --limit dofs=N$' "$R" check --limit dofs=6 "$T/chain.yaml"
+expect 2 '^note: raise it with --limit elements=N$' "$R" check --limit elements=5 "$T/chain.yaml"
 expect 2 'more than 5 elements' "$R" frf "$T/chain.yaml" --drive base --freq 1 --limit elements=5
 expect 0 '' "$R" frf "$T/chain.yaml" --drive base --freq 1 --limit dofs=7
 expect 2 'unknown limit' "$R" check --limit dof=3 "$T/chain.yaml"
@@ -75,6 +79,7 @@ outputs:
 EOF
 expect 0 '' "$R" frf "$T/plant.yaml" --drive f.z --freq 1 --limit matrix-entries=9
 expect 2 'A.mtx' "$R" frf "$T/plant.yaml" --drive f.z --freq 1 --limit matrix-entries=8
+expect 2 '^note: raise it with --limit matrix-entries=N$' "$R" frf "$T/plant.yaml" --drive f.z --freq 1 --limit matrix-entries=8
 
 # plant states: a state-space plant's order, twice a modal plant's modes
 expect 0 '' "$R" check --limit states=3 "$T/plant.yaml"

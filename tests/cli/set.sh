@@ -99,7 +99,7 @@ bad "--set seat.CBN9L.occupant.m1=3: error: the seat map has no seat 'CBN9L'
 note: did you mean 'CBN1L'?" --set seat.CBN9L.occupant.m1=3
 bad "--set foo.x=1: error: unknown document role 'foo' in 'foo.x'
 note: roles: study, loads, seatmap, plant, device, occupant, seat" --set foo.x=1
-bad "--set study.m_msa: error: expected PATH=VALUE, e.g. --set device.msa_fl.m_b=20" --set study.m_msa
+bad "--set study.m_msa: error: expected PATH=VALUE, e.g. device.msa_fl.m_b=20" --set study.m_msa
 bad "--set study.m_msa=2*mm: error: unknown name 'mm' in expression" --set 'study.m_msa=2*mm'
 bad "--set study.m_msa=1/0: error: division by zero" --set study.m_msa=1/0
 bad "--set study.m_msa=20: error: 'study.m_msa' is set twice

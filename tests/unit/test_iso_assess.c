@@ -325,7 +325,7 @@ static void test_csv_errors(void **state)
     expect_error("", &req, 1, 1, "no header row: the file is empty");
     expect_error("x,y,z\n", &req, 1, 1, "no data rows after the header");
     expect_error("a,b\n1,2\n", &req, 1, 1,
-                 "no acceleration columns: name them x, y, z (or ax, ay, az) or give --axis x=COLUMN");
+                 "no acceleration columns: name them x, y, z (or ax, ay, az) or choose the column of each axis");
     req.axis_column[RQ_AXIS_Z] = "acc";
     expect_error("t,x\n1,2\n", &req, 1, 1, "no column 'acc' in the header");
     req.axis_column[RQ_AXIS_Z] = "2"; /* a column number */

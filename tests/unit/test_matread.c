@@ -214,7 +214,7 @@ static void mat_classes(int v73)
     size_t old = rq_matrix_set_max_entries(5);
     assert_int_equal(rq_matrix_read_mat(p, "I", &m, &e), RQ_ERR_INPUT);
     assert_string_equal(e.msg, "variable 'I': a 2 x 3 matrix exceeds the limit of 5 entries"
-             " (raise it with --limit matrix-entries=N)");
+             " (the limit 'matrix-entries')");
     rq_matrix_set_max_entries(old);
     /* not a MAT-file at all, and a missing file */
     const char *t = write_text("text.mat", "this is not a MAT-file\n");
@@ -341,10 +341,10 @@ static void test_mtx_errors(void **state)
     size_t old = rq_matrix_set_max_entries(10);
     read_bad(rd, "e19.mtx", "%%MatrixMarket matrix array real general\n4 4\n", 2, 1,
              "a 4 x 4 matrix exceeds the limit of 10 entries"
-             " (raise it with --limit matrix-entries=N)");
+             " (the limit 'matrix-entries')");
     read_bad(rd, "e20.mtx", "%%MatrixMarket matrix coordinate real general\n100000000000 100000000000 1\n", 2, 1,
              "a 100000000000 x 100000000000 matrix exceeds the limit of 10 entries"
-             " (raise it with --limit matrix-entries=N)");
+             " (the limit 'matrix-entries')");
     rq_matrix_set_max_entries(old);
     assert_int_equal(rq_matrix_max_entries(), RQ_MATRIX_MAX_ENTRIES);
     rq_matrix m;
@@ -384,7 +384,7 @@ static void test_csv(void **state)
     read_bad(rd, "c8.csv", "# nothing\n\n", 2, 1, "no numbers in the file");
     read_bad(rd, "c9.csv", "1 2,3\n", 1, 1, "expected a number, got '1 2'");
     size_t old = rq_matrix_set_max_entries(5);
-    read_bad(rd, "c10.csv", "1,2\n3,4\n5,6\n", 3, 3, "more than the limit of 5 entries");
+    read_bad(rd, "c10.csv", "1,2\n3,4\n5,6\n", 3, 3, "more than the limit of 5 entries (the limit 'matrix-entries')");
     rq_matrix_set_max_entries(old);
 }
 
