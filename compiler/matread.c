@@ -28,7 +28,7 @@
 
 #include <matio.h>
 
-#define RAISE " (raise it with --limit matrix-entries=N)"
+#define RAISE " (the limit 'matrix-entries')"
 
 __attribute__((format(printf, 4, 5))) static void set_err(rq_read_err *e, long line, long col,
                                                           const char *fmt, ...)
@@ -36,6 +36,7 @@ __attribute__((format(printf, 4, 5))) static void set_err(rq_read_err *e, long l
     if (!e) return;
     e->line = line > 0 && line < 2147483647L ? (int)line : 0;
     e->col = col > 0 && col < 2147483647L ? (int)col : 0;
+    e->over_limit = 0;
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(e->msg, sizeof e->msg, fmt, ap);
@@ -302,6 +303,7 @@ rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_
     if (!size_ok(M, N, limit)) {
         set_err(err, size_line, 1, "a %zu x %zu matrix exceeds the limit of %zu entries" RAISE, M, N,
                 lim_of(limit));
+        if (err) err->over_limit = 1;
         goto fail;
     }
     if (sym != SYM_GENERAL && M != N) {
@@ -485,8 +487,9 @@ rq_status rq_matrix_read_csv(const char *path, size_t limit, rq_matrix *out, rq_
             /* grow the row-major store */
             size_t need = rows * (rows ? cols : 0) + count + 1;
             if (need > lim_of(limit)) {
-                set_err(err, r.line, (long)fs + 1, "more than the limit of %zu entries",
+                set_err(err, r.line, (long)fs + 1, "more than the limit of %zu entries" RAISE,
                         lim_of(limit));
+                if (err) err->over_limit = 1;
                 goto fail;
             }
             if (need > cap) {
@@ -632,6 +635,7 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, size_t limit, rq
     if (mv->rank == 2 && !size_ok(mv->dims[0], mv->dims[1], limit)) {
         set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
                 var, mv->dims[0], mv->dims[1], lim_of(limit));
+        if (err) err->over_limit = 1;
         goto done;
     }
     Mat_VarFree(mv);
@@ -653,6 +657,7 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, size_t limit, rq
     if (!size_ok(M, N, limit)) {
         set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
                 var, M, N, lim_of(limit));
+        if (err) err->over_limit = 1;
         goto done;
     }
     if (M * N > 0 && !(v = rq_calloc(M * N, sizeof *v))) {

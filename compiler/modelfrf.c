@@ -106,11 +106,23 @@ static long drives_of(const rq_plant *p, size_t nd, const char *const *drive, si
 
 static const char *const qname[3] = {"displacement", "velocity", "acceleration"};
 
+static rq_status model_frf(rq_session *s, const char *path, const char *config, size_t ndrive,
+                           const char *const *drive, size_t nf, const double *f_hz, rq_frf_table **out, char *err,
+                           size_t errlen);
+
 rq_status rq_model_frf(rq_session *s, const char *path, const char *config, size_t ndrive, const char *const *drive,
                        size_t nf, const double *f_hz, rq_frf_table **out, char *err, size_t errlen)
 {
+    rq_status rc = model_frf(s, path, config, ndrive, drive, nf, f_hz, out, err, errlen);
+    return rq_session_fail(s, rc, errlen ? err : NULL); /* err's message is the session's too */
+}
+
+static rq_status model_frf(rq_session *s, const char *path, const char *config, size_t ndrive,
+                           const char *const *drive, size_t nf, const double *f_hz, rq_frf_table **out, char *err,
+                           size_t errlen)
+{
     *out = NULL;
-    err[0] = '\0';
+    if (errlen) err[0] = '\0';
     rq_doc *doc = rq_doc_load(s, path, NULL, NULL, NULL, rq_nospan);
     if (!doc) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
     rq_status rc = RQ_ERR_NOMEM;

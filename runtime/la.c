@@ -322,6 +322,19 @@ rq_la_err rq_la_svd(size_t m, size_t n, const double *A, size_t lda, double *s, 
     return err;
 }
 
+rq_la_err rq_la_cholesky(size_t n, double *A, size_t lda, int upper)
+{
+    if (!fits(n) || (n && lda < n)) return RQ_LA_BADARG;
+    if (n == 0) return RQ_LA_OK;
+    if (!all_finite(n, n, A, lda)) return RQ_LA_NOTPD;
+    lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, upper ? 'U' : 'L', li(n), A, li(lda));
+    if (info != 0) return info_err(info, RQ_LA_NOTPD);
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++)
+            if (upper ? i > j : i < j) A[i + j * lda] = 0.0;
+    return RQ_LA_OK;
+}
+
 rq_la_err rq_la_is_pd(size_t n, const double *A, size_t lda)
 {
     if (!fits(n) || (n && lda < n)) return RQ_LA_BADARG;

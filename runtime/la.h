@@ -82,6 +82,13 @@ rq_la_err rq_la_svals(size_t m, size_t n, const double *A, size_t lda, double *s
  * (dgesvd, A copied). */
 rq_la_err rq_la_svd(size_t m, size_t n, const double *A, size_t lda, double *s, double *Vt);
 
+/* Cholesky factorisation in place (dpotrf) of the symmetric positive
+ * definite n-by-n A (ld lda): upper != 0 leaves U with A = U^T U in the
+ * upper triangle, else L with A = L L^T in the lower; the other strict
+ * triangle is set to zero.  RQ_LA_NOTPD when A is not positive definite or
+ * has a non-finite entry (A is then unspecified). */
+rq_la_err rq_la_cholesky(size_t n, double *A, size_t lda, int upper);
+
 /* RQ_LA_OK when the symmetric matrix A is positive definite (a Cholesky
  * factorisation of a copy succeeds), RQ_LA_NOTPD otherwise. */
 rq_la_err rq_la_is_pd(size_t n, const double *A, size_t lda);
