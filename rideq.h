@@ -581,6 +581,11 @@ RQ_API rq_status rq_iso_axis_factor(rq_posture p, rq_location l, rq_purpose pu, 
  * up to RQ_ISO_COMFORT_MAX labels (static strings), returns how many. */
 #define RQ_ISO_COMFORT_MAX 6
 RQ_API int rq_iso_comfort_classes(double a_v, const char **labels);
+/* The k-th comfort reaction of Annex C.2.3 (k from 0, "not uncomfortable",
+ * to RQ_ISO_COMFORT_MAX - 1): its a_v range in m/s^2 (lo = 0 for the
+ * first, hi = INFINITY for the last; neighbouring ranges overlap, as in the
+ * standard) and label (a static string); returns 0 for k out of range. */
+RQ_API int rq_iso_comfort_band(int k, double *lo, double *hi, const char **label);
 
 /* Health guidance caution zone (ISO 2631-1 Annex B).  Defaults: Eq. B.1
  * (a_w T^(1/2) constant) with 0.43 and 0.86 m/s^2 at 8 h and Eq. B.2
@@ -970,8 +975,10 @@ typedef struct rq_overall_options {
     long conf;                 /* -1: every configuration; else only this one */
     /* Called about every 0.1 s from one thread at a time (may be NULL). */
     void (*progress)(void *ctx, const rq_overall_progress *p);
-    /* Polled between blocks of work; nonzero stops the run, which then
-     * returns RQ_OK with rq_overall_interrupted() set (may be NULL). */
+    /* Polled between blocks of work, from the worker threads at once (it
+     * must be safe to call concurrently: read an atomic or a signal flag);
+     * nonzero stops the run, which then returns RQ_OK with
+     * rq_overall_interrupted() set (may be NULL). */
     int (*stop)(void *ctx);
     void *ctx;
     /* Tests: called for every distribution of an exhaustive run with the

@@ -678,7 +678,7 @@ static void collect_keys(const rq_node *m, const rq_node **keys, size_t *n)
     for (size_t i = 0; m && i < m->n; i++) keys[(*n)++] = m->pairs[i].key;
 }
 
-rq_status rq_batch_load(rq_session *s, const char *path, rq_batch **out)
+static rq_status batch_load(rq_session *s, const char *path, rq_batch **out)
 {
     *out = NULL;
     rq_doc *doc = rq_doc_load(s, path, "study", NULL, NULL, rq_nospan);
@@ -800,4 +800,11 @@ fail:
     rq_rt_study_free(st);
     rq_batch_free(b);
     return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
+}
+
+/* The session records a failure with its status, so that
+ * rq_session_status/errmsg tell an out-of-memory apart from bad input. */
+rq_status rq_batch_load(rq_session *s, const char *path, rq_batch **out)
+{
+    return rq_session_fail(s, batch_load(s, path, out), NULL);
 }

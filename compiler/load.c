@@ -653,8 +653,9 @@ rq_node *rq_load_file(rq_session *s, const char *path_in)
     }
     if ((long long)len > limit) {
         rq_free(buf);
-        rq_error(s, point_span(path, 1, 1), "file-too-large",
-                 "file exceeds the limit of %lld bytes (raise it with --limit file-bytes=N)", limit);
+        rq_diag *d = rq_error(s, point_span(path, 1, 1), "file-too-large",
+                              "file exceeds the limit of %lld bytes (the limit 'file-bytes')", limit);
+        rq_diag_limit(d, RQ_LIMIT_FILE_BYTES);
         return NULL;
     }
     char *text = rq_sstrndup(s, buf, len);

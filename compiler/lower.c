@@ -273,68 +273,106 @@ static void blame(pool *pl, const double *S, size_t k, const double *Q, size_t n
 
 /* ---- lowering ------------------------------------------------------------------------ */
 
-static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
+/* The lowering of one network, phase by phase (the file comment's steps).
+ * Every temporary lives in the pool and is freed at once; a phase returns
+ * RQ_LOWER_OK or why it failed (la and fail say more). */
+typedef struct lw {
+    rq_network *net;
+    rq_lower_fail *fail;
+    pool pl;
+    rq_la_err la;
+    rq_lu Lm, Ld, Ls;       /* M_mm, C_dd, K_ss */
+    size_t n, nb, ni;       /* DOFs, ports, internal */
+    size_t nm, nd, ns, nr;  /* massive, damped, spring-only coordinates; nr = nm + nd */
+    size_t nx, nu, nw, ny;  /* states, inputs (x_b, v_b, a_b), nx + nu, outputs */
+    double *Mii, *Cii, *Kii, *P;         /* internal blocks; q = P^T x_i (ni-by-ni) */
+    double *Mqq, *Cqq, *Kqq, *Mqb, *Cqb, *Kqb; /* P^T X_ii P and P^T X_ib */
+    double *Rq, *Rb, *Krr, *Krb;         /* condensation of s; K' over (m, d) */
+    double *A, *B, *Dx, *Du, *Vx, *Vu;   /* state space; q_d' and v_m' rows */
+    double *Gq[3], *Gx[3], *Gb[3];       /* displacement/velocity/acceleration maps */
+    double *Y;                           /* outputs over [x; u] (ny-by-nw) */
+} lw;
+
+static rq_lower_why solve_why(rq_la_err la) { return la == RQ_LA_NOMEM ? RQ_LOWER_NOMEM : RQ_LOWER_NUMERIC; }
+
+/* Step 1: the coordinates q = P^T x_i: massive (range of M_ii), damped
+ * (range of C on the null space of M), spring-only (the rest). */
+static rq_lower_why coordinates(lw *w)
 {
-    pool pl = {0};
-    rq_lower_why why = RQ_LOWER_OK;
-    rq_la_err la = RQ_LA_OK;
-    rq_lu Lm = {0}, Ld = {0}, Ls = {0};
-    const size_t n = net->n, nb = net->nb, ni = net->ni;
-    const double *M = net->M, *C = net->C, *K = net->K;
-    size_t *allb = net->bidx, *alli = net->iidx;
-
-    /* step 1: coordinates */
-    double *Mii = sub(&pl, M, n, alli, ni, alli, ni);
-    double *Cii = sub(&pl, C, n, alli, ni, alli, ni);
-    double *Kii = sub(&pl, K, n, alli, ni, alli, ni);
-    double *P1 = pz(&pl, ni, ni), *P = pz(&pl, ni, ni);
-    if (pl.oom) goto nomem;
-    size_t nm = 0, bad = 0;
-    why = split_psd(&pl, Mii, ni, RQ_NET_MASS_REL * maxabs(M, n, n, n), P1, &nm, &bad, &la);
+    const size_t n = w->n, ni = w->ni;
+    const size_t *alli = w->net->iidx;
+    pool *pl = &w->pl;
+    w->Mii = sub(pl, w->net->M, n, alli, ni, alli, ni);
+    w->Cii = sub(pl, w->net->C, n, alli, ni, alli, ni);
+    w->Kii = sub(pl, w->net->K, n, alli, ni, alli, ni);
+    double *P1 = pz(pl, ni, ni), *P = w->P = pz(pl, ni, ni);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    size_t nm = 0, nd = 0, bad = 0;
+    rq_lower_why why = split_psd(pl, w->Mii, ni, RQ_NET_MASS_REL * maxabs(w->net->M, n, n, n), P1, &nm, &bad, &w->la);
     if (why == RQ_LOWER_MASS) {
-        fail->ndofs = 1;
-        fail->dofs[0] = alli[bad];
+        w->fail->ndofs = 1;
+        w->fail->dofs[0] = alli[bad];
     }
-    if (why) goto out;
-    size_t nN = ni - nm, nd = 0;
-    {
-        double *QN = P1 + nm * ni; /* ni-by-nN */
-        double *T = pz(&pl, ni, nN), *CN = pz(&pl, nN, nN), *P2 = pz(&pl, nN, nN);
-        if (pl.oom) goto nomem;
-        rq_la_gemm('N', 'N', ni, nN, ni, 1.0, Cii, ni, QN, ni, 0.0, T, ni);
-        rq_la_gemm('T', 'N', nN, nN, ni, 1.0, QN, ni, T, ni, 0.0, CN, nN);
-        why = split_psd(&pl, CN, nN, RQ_NET_MASS_REL * maxabs(C, n, n, n), P2, &nd, &bad, &la);
-        if (why == RQ_LOWER_MASS) {
-            why = RQ_LOWER_DAMPING;
-            fail->ndofs = 0;
-        }
-        if (why) goto out;
-        memcpy(P, P1, nm * ni * sizeof *P);
-        rq_la_gemm('N', 'N', ni, nN, nN, 1.0, QN, ni, P2, nN, 0.0, P + nm * ni, ni);
+    if (why) return why;
+    size_t nN = ni - nm;
+    double *QN = P1 + nm * ni; /* ni-by-nN */
+    double *T = pz(pl, ni, nN), *CN = pz(pl, nN, nN), *P2 = pz(pl, nN, nN);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    rq_la_gemm('N', 'N', ni, nN, ni, 1.0, w->Cii, ni, QN, ni, 0.0, T, ni);
+    rq_la_gemm('T', 'N', nN, nN, ni, 1.0, QN, ni, T, ni, 0.0, CN, nN);
+    why = split_psd(pl, CN, nN, RQ_NET_MASS_REL * maxabs(w->net->C, n, n, n), P2, &nd, &bad, &w->la);
+    if (why == RQ_LOWER_MASS) {
+        why = RQ_LOWER_DAMPING;
+        w->fail->ndofs = 0;
     }
-    const size_t ns = nN - nd, nr = nm + nd;
-    const size_t nx = 2 * nm + nd, nu = 3 * nb, nw = nx + nu;
+    if (why) return why;
+    memcpy(P, P1, nm * ni * sizeof *P);
+    rq_la_gemm('N', 'N', ni, nN, nN, 1.0, QN, ni, P2, nN, 0.0, P + nm * ni, ni);
+    w->nm = nm;
+    w->nd = nd;
+    w->ns = nN - nd;
+    w->nr = nm + nd;
+    w->nx = 2 * nm + nd;
+    w->nu = 3 * w->nb;
+    w->nw = w->nx + w->nu;
+    return RQ_LOWER_OK;
+}
 
-    /* transformed blocks: Xqq = P^T X_ii P, Xqb = P^T X_ib */
-    double *Mqq = pz(&pl, ni, ni), *Cqq = pz(&pl, ni, ni), *Kqq = pz(&pl, ni, ni);
-    double *Mqb = pz(&pl, ni, nb), *Cqb = pz(&pl, ni, nb), *Kqb = pz(&pl, ni, nb);
-    double *T = pz(&pl, ni, ni);
-    double *Mib = sub(&pl, M, n, alli, ni, allb, nb);
-    double *Cib = sub(&pl, C, n, alli, ni, allb, nb);
-    double *Kib = sub(&pl, K, n, alli, ni, allb, nb);
-    if (pl.oom) goto nomem;
-    const double *Xii[3] = {Mii, Cii, Kii}, *Xib[3] = {Mib, Cib, Kib};
+/* The blocks in the q coordinates: Xqq = P^T X_ii P, Xqb = P^T X_ib. */
+static rq_lower_why transform(lw *w)
+{
+    const size_t n = w->n, nb = w->nb, ni = w->ni;
+    const size_t *allb = w->net->bidx, *alli = w->net->iidx;
+    pool *pl = &w->pl;
+    const double *P = w->P;
+    double *Mqq = w->Mqq = pz(pl, ni, ni), *Cqq = w->Cqq = pz(pl, ni, ni), *Kqq = w->Kqq = pz(pl, ni, ni);
+    double *Mqb = w->Mqb = pz(pl, ni, nb), *Cqb = w->Cqb = pz(pl, ni, nb), *Kqb = w->Kqb = pz(pl, ni, nb);
+    double *T = pz(pl, ni, ni);
+    double *Mib = sub(pl, w->net->M, n, alli, ni, allb, nb);
+    double *Cib = sub(pl, w->net->C, n, alli, ni, allb, nb);
+    double *Kib = sub(pl, w->net->K, n, alli, ni, allb, nb);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    const double *Xii[3] = {w->Mii, w->Cii, w->Kii}, *Xib[3] = {Mib, Cib, Kib};
     double *Xqq[3] = {Mqq, Cqq, Kqq}, *Xqb[3] = {Mqb, Cqb, Kqb};
     for (int k = 0; k < 3; k++) {
         rq_la_gemm('N', 'N', ni, ni, ni, 1.0, Xii[k], ni, P, ni, 0.0, T, ni);
         rq_la_gemm('T', 'N', ni, ni, ni, 1.0, P, ni, T, ni, 0.0, Xqq[k], ni);
         rq_la_gemm('T', 'N', ni, nb, ni, 1.0, P, ni, Xib[k], ni, 0.0, Xqb[k], ni);
     }
+    return RQ_LOWER_OK;
+}
 
-    /* step 2: condense s.  Rq = -K_ss^-1 K_s,(m,d)  Rb = -K_ss^-1 K_sb */
-    double *Rq = pz(&pl, ns, nr), *Rb = pz(&pl, ns, nb);
-    double *Kss = pz(&pl, ns, ns);
-    if (pl.oom) goto nomem;
+/* Step 2: condense s.  Rq = -K_ss^-1 K_s,(m,d), Rb = -K_ss^-1 K_sb, then
+ * K' over rows r = (m, d): Krr = Kqq[r,r] + Kqq[r,s] Rq, Krb = Kqb[r,:] +
+ * Kqq[r,s] Rb. */
+static rq_lower_why condense(lw *w)
+{
+    const size_t nb = w->nb, ni = w->ni, ns = w->ns, nr = w->nr;
+    pool *pl = &w->pl;
+    const double *Kqq = w->Kqq, *Kqb = w->Kqb;
+    double *Rq = w->Rq = pz(pl, ns, nr), *Rb = w->Rb = pz(pl, ns, nb);
+    double *Kss = pz(pl, ns, ns);
+    if (pl->oom) return RQ_LOWER_NOMEM;
     for (size_t j = 0; j < ns; j++)
         for (size_t i = 0; i < ns; i++) RQ_IJ(Kss, ns, i, j) = RQ_IJ(Kqq, ni, nr + i, nr + j);
     for (size_t j = 0; j < nr; j++)
@@ -342,17 +380,14 @@ static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
     for (size_t j = 0; j < nb; j++)
         for (size_t i = 0; i < ns; i++) RQ_IJ(Rb, ns, i, j) = -RQ_IJ(Kqb, ni, nr + i, j);
     if (ns) {
-        why = lu_or(&Ls, ns, Kss, &la, 1e-13);
-        if (why == RQ_LOWER_UNHELD) blame(&pl, Kss, ns, P + nr * ni, ni, alli, fail);
-        if (why) goto out;
-        if ((la = rq_lu_solve(&Ls, 0, nr, Rq, ns)) || (la = rq_lu_solve(&Ls, 0, nb, Rb, ns))) {
-            why = la == RQ_LA_NOMEM ? RQ_LOWER_NOMEM : RQ_LOWER_NUMERIC;
-            goto out;
-        }
+        rq_lower_why why = lu_or(&w->Ls, ns, Kss, &w->la, 1e-13);
+        if (why == RQ_LOWER_UNHELD) blame(pl, Kss, ns, w->P + nr * ni, ni, w->net->iidx, w->fail);
+        if (why) return why;
+        if ((w->la = rq_lu_solve(&w->Ls, 0, nr, Rq, ns)) || (w->la = rq_lu_solve(&w->Ls, 0, nb, Rb, ns)))
+            return solve_why(w->la);
     }
-    /* K' over rows r=(m,d): Krr = Kqq[r,r] + Kqq[r,s] Rq ; Krb = Kqb[r,:] + Kqq[r,s] Rb */
-    double *Krr = pz(&pl, nr, nr), *Krb = pz(&pl, nr, nb);
-    if (pl.oom) goto nomem;
+    double *Krr = w->Krr = pz(pl, nr, nr), *Krb = w->Krb = pz(pl, nr, nb);
+    if (pl->oom) return RQ_LOWER_NOMEM;
     for (size_t j = 0; j < nr; j++)
         for (size_t i = 0; i < nr; i++) RQ_IJ(Krr, nr, i, j) = RQ_IJ(Kqq, ni, i, j);
     for (size_t j = 0; j < nb; j++)
@@ -361,66 +396,88 @@ static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
         rq_la_gemm('N', 'N', nr, nr, ns, 1.0, Kqq + nr * ni, ni, Rq, ns, 1.0, Krr, nr);
         rq_la_gemm('N', 'N', nr, nb, ns, 1.0, Kqq + nr * ni, ni, Rb, ns, 1.0, Krb, nr);
     }
+    return RQ_LOWER_OK;
+}
 
-    /* step 3: state space */
-    double *A = pz(&pl, nx, nx), *B = pz(&pl, nx, nu);
-    double *Dx = pz(&pl, nd, nx), *Du = pz(&pl, nd, nu);
-    double *Vx = pz(&pl, nm, nx), *Vu = pz(&pl, nm, nu);
-    if (pl.oom) goto nomem;
-    if (nd) {
-        double *Cdd = pz(&pl, nd, nd);
-        if (pl.oom) goto nomem;
-        for (size_t j = 0; j < nd; j++)
-            for (size_t i = 0; i < nd; i++) RQ_IJ(Cdd, nd, i, j) = RQ_IJ(Cqq, ni, nm + i, nm + j);
-        why = lu_or(&Ld, nd, Cdd, &la, 0.0);
-        if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_DAMPING;
-        if (why) goto out;
-        for (size_t i = 0; i < nd; i++) {
-            size_t q = nm + i;
-            for (size_t j = 0; j < nm; j++) {
-                RQ_IJ(Dx, nd, i, j) = -RQ_IJ(Krr, nr, q, j);
-                RQ_IJ(Dx, nd, i, nm + j) = -RQ_IJ(Cqq, ni, q, j);
-            }
-            for (size_t j = 0; j < nd; j++) RQ_IJ(Dx, nd, i, 2 * nm + j) = -RQ_IJ(Krr, nr, q, nm + j);
-            for (size_t j = 0; j < nb; j++) {
-                RQ_IJ(Du, nd, i, j) = -RQ_IJ(Krb, nr, q, j);
-                RQ_IJ(Du, nd, i, nb + j) = -RQ_IJ(Cqb, ni, q, j);
-            }
+/* Step 3a: the damped rows q_d' = -C_dd^-1 (...) as Dx x + Du u. */
+static rq_lower_why damped_rows(lw *w)
+{
+    const size_t nb = w->nb, ni = w->ni, nm = w->nm, nd = w->nd, nr = w->nr, nx = w->nx, nu = w->nu;
+    const double *Krr = w->Krr, *Krb = w->Krb, *Cqq = w->Cqq, *Cqb = w->Cqb;
+    double *Dx = w->Dx, *Du = w->Du;
+    double *Cdd = pz(&w->pl, nd, nd);
+    if (w->pl.oom) return RQ_LOWER_NOMEM;
+    for (size_t j = 0; j < nd; j++)
+        for (size_t i = 0; i < nd; i++) RQ_IJ(Cdd, nd, i, j) = RQ_IJ(Cqq, ni, nm + i, nm + j);
+    rq_lower_why why = lu_or(&w->Ld, nd, Cdd, &w->la, 0.0);
+    if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_DAMPING;
+    if (why) return why;
+    for (size_t i = 0; i < nd; i++) {
+        size_t q = nm + i;
+        for (size_t j = 0; j < nm; j++) {
+            RQ_IJ(Dx, nd, i, j) = -RQ_IJ(Krr, nr, q, j);
+            RQ_IJ(Dx, nd, i, nm + j) = -RQ_IJ(Cqq, ni, q, j);
         }
-        if ((la = rq_lu_solve(&Ld, 0, nx, Dx, nd)) || (la = rq_lu_solve(&Ld, 0, nu, Du, nd))) {
-            why = la == RQ_LA_NOMEM ? RQ_LOWER_NOMEM : RQ_LOWER_NUMERIC;
-            goto out;
+        for (size_t j = 0; j < nd; j++) RQ_IJ(Dx, nd, i, 2 * nm + j) = -RQ_IJ(Krr, nr, q, nm + j);
+        for (size_t j = 0; j < nb; j++) {
+            RQ_IJ(Du, nd, i, j) = -RQ_IJ(Krb, nr, q, j);
+            RQ_IJ(Du, nd, i, nb + j) = -RQ_IJ(Cqb, ni, q, j);
         }
     }
-    if (nm) {
-        double *Mmm = pz(&pl, nm, nm);
-        if (pl.oom) goto nomem;
-        for (size_t j = 0; j < nm; j++)
-            for (size_t i = 0; i < nm; i++) RQ_IJ(Mmm, nm, i, j) = RQ_IJ(Mqq, ni, i, j);
-        why = lu_or(&Lm, nm, Mmm, &la, 0.0);
-        if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_MASS;
-        if (why) goto out;
-        for (size_t i = 0; i < nm; i++) {
-            for (size_t j = 0; j < nm; j++) {
-                RQ_IJ(Vx, nm, i, j) = -RQ_IJ(Krr, nr, i, j);
-                RQ_IJ(Vx, nm, i, nm + j) = -RQ_IJ(Cqq, ni, i, j);
-            }
-            for (size_t j = 0; j < nd; j++) RQ_IJ(Vx, nm, i, 2 * nm + j) = -RQ_IJ(Krr, nr, i, nm + j);
-            for (size_t j = 0; j < nb; j++) {
-                RQ_IJ(Vu, nm, i, j) = -RQ_IJ(Krb, nr, i, j);
-                RQ_IJ(Vu, nm, i, nb + j) = -RQ_IJ(Cqb, ni, i, j);
-                RQ_IJ(Vu, nm, i, 2 * nb + j) = -RQ_IJ(Mqb, ni, i, j);
-            }
+    if ((w->la = rq_lu_solve(&w->Ld, 0, nx, Dx, nd)) || (w->la = rq_lu_solve(&w->Ld, 0, nu, Du, nd)))
+        return solve_why(w->la);
+    return RQ_LOWER_OK;
+}
+
+/* Step 3b: the massive rows v_m' = -M_mm^-1 (...) as Vx x + Vu u. */
+static rq_lower_why massive_rows(lw *w)
+{
+    const size_t nb = w->nb, ni = w->ni, nm = w->nm, nd = w->nd, nr = w->nr, nx = w->nx, nu = w->nu;
+    const double *Krr = w->Krr, *Krb = w->Krb, *Cqq = w->Cqq, *Cqb = w->Cqb, *Mqq = w->Mqq, *Mqb = w->Mqb;
+    double *Vx = w->Vx, *Vu = w->Vu;
+    double *Mmm = pz(&w->pl, nm, nm);
+    if (w->pl.oom) return RQ_LOWER_NOMEM;
+    for (size_t j = 0; j < nm; j++)
+        for (size_t i = 0; i < nm; i++) RQ_IJ(Mmm, nm, i, j) = RQ_IJ(Mqq, ni, i, j);
+    rq_lower_why why = lu_or(&w->Lm, nm, Mmm, &w->la, 0.0);
+    if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_MASS;
+    if (why) return why;
+    for (size_t i = 0; i < nm; i++) {
+        for (size_t j = 0; j < nm; j++) {
+            RQ_IJ(Vx, nm, i, j) = -RQ_IJ(Krr, nr, i, j);
+            RQ_IJ(Vx, nm, i, nm + j) = -RQ_IJ(Cqq, ni, i, j);
         }
-        if (nd) { /* - C_md q_d' */
-            rq_la_gemm('N', 'N', nm, nx, nd, -1.0, Cqq + nm * ni, ni, Dx, nd, 1.0, Vx, nm);
-            rq_la_gemm('N', 'N', nm, nu, nd, -1.0, Cqq + nm * ni, ni, Du, nd, 1.0, Vu, nm);
-        }
-        if ((la = rq_lu_solve(&Lm, 0, nx, Vx, nm)) || (la = rq_lu_solve(&Lm, 0, nu, Vu, nm))) {
-            why = la == RQ_LA_NOMEM ? RQ_LOWER_NOMEM : RQ_LOWER_NUMERIC;
-            goto out;
+        for (size_t j = 0; j < nd; j++) RQ_IJ(Vx, nm, i, 2 * nm + j) = -RQ_IJ(Krr, nr, i, nm + j);
+        for (size_t j = 0; j < nb; j++) {
+            RQ_IJ(Vu, nm, i, j) = -RQ_IJ(Krb, nr, i, j);
+            RQ_IJ(Vu, nm, i, nb + j) = -RQ_IJ(Cqb, ni, i, j);
+            RQ_IJ(Vu, nm, i, 2 * nb + j) = -RQ_IJ(Mqb, ni, i, j);
         }
     }
+    if (nd) { /* - C_md q_d' */
+        rq_la_gemm('N', 'N', nm, nx, nd, -1.0, Cqq + nm * ni, ni, w->Dx, nd, 1.0, Vx, nm);
+        rq_la_gemm('N', 'N', nm, nu, nd, -1.0, Cqq + nm * ni, ni, w->Du, nd, 1.0, Vu, nm);
+    }
+    if ((w->la = rq_lu_solve(&w->Lm, 0, nx, Vx, nm)) || (w->la = rq_lu_solve(&w->Lm, 0, nu, Vu, nm)))
+        return solve_why(w->la);
+    return RQ_LOWER_OK;
+}
+
+/* Step 3: x = [q_m; v_m; q_d], u = [x_b; v_b; a_b]; A and B from the rows. */
+static rq_lower_why state_space(lw *w)
+{
+    const size_t nm = w->nm, nd = w->nd, nx = w->nx, nu = w->nu;
+    pool *pl = &w->pl;
+    double *A = w->A = pz(pl, nx, nx), *B = w->B = pz(pl, nx, nu);
+    w->Dx = pz(pl, nd, nx);
+    w->Du = pz(pl, nd, nu);
+    w->Vx = pz(pl, nm, nx);
+    w->Vu = pz(pl, nm, nu);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    rq_lower_why why;
+    if (nd && (why = damped_rows(w)) != RQ_LOWER_OK) return why;
+    if (nm && (why = massive_rows(w)) != RQ_LOWER_OK) return why;
+    const double *Vx = w->Vx, *Vu = w->Vu, *Dx = w->Dx, *Du = w->Du;
     for (size_t i = 0; i < nm; i++) RQ_IJ(A, nx, i, nm + i) = 1.0;
     for (size_t j = 0; j < nx; j++) {
         for (size_t i = 0; i < nm; i++) RQ_IJ(A, nx, nm + i, j) = RQ_IJ(Vx, nm, i, j);
@@ -430,64 +487,77 @@ static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
         for (size_t i = 0; i < nm; i++) RQ_IJ(B, nx, nm + i, j) = RQ_IJ(Vu, nm, i, j);
         for (size_t i = 0; i < nd; i++) RQ_IJ(B, nx, 2 * nm + i, j) = RQ_IJ(Du, nd, i, j);
     }
+    return RQ_LOWER_OK;
+}
 
-    /* kinematic maps of the q coordinates: Gq[r] (ni-by-nw), r = 0 1 2 */
-    double *Gq[3], *Gx[3];
+/* Displacement, velocity and acceleration of every DOF as maps of [x; u]:
+ * Gq[r] for the q coordinates (ni-by-nw), Gb[r] for the ports, Gx[r] for
+ * the DOFs (ports copy Gb, internal DOFs are P Gq). */
+static rq_lower_why kinematics(lw *w)
+{
+    const size_t n = w->n, nb = w->nb, ni = w->ni, nm = w->nm, nd = w->nd, ns = w->ns, nr = w->nr;
+    const size_t nx = w->nx, nu = w->nu, nw = w->nw;
+    const size_t *allb = w->net->bidx, *alli = w->net->iidx;
+    pool *pl = &w->pl;
+    double **Gq = w->Gq, **Gx = w->Gx, **Gb = w->Gb;
     for (int r = 0; r < 3; r++) {
-        Gq[r] = pz(&pl, ni, nw);
-        Gx[r] = pz(&pl, n, nw);
+        Gq[r] = pz(pl, ni, nw);
+        Gx[r] = pz(pl, n, nw);
+        Gb[r] = pz(pl, nb, nw);
     }
-    double *Gb[3]; /* ports: nb-by-nw */
-    for (int r = 0; r < 3; r++) Gb[r] = pz(&pl, nb, nw);
-    if (pl.oom) goto nomem;
+    if (pl->oom) return RQ_LOWER_NOMEM;
     for (size_t k = 0; k < nb; k++)
         for (int r = 0; r < 3; r++) RQ_IJ(Gb[r], nb, k, nx + (size_t)r * nb + k) = 1.0;
     for (size_t k = 0; k < nm; k++) {
         RQ_IJ(Gq[0], ni, k, k) = 1.0;
         RQ_IJ(Gq[1], ni, k, nm + k) = 1.0;
-        for (size_t j = 0; j < nx; j++) RQ_IJ(Gq[2], ni, k, j) = RQ_IJ(Vx, nm, k, j);
-        for (size_t j = 0; j < nu; j++) RQ_IJ(Gq[2], ni, k, nx + j) = RQ_IJ(Vu, nm, k, j);
+        for (size_t j = 0; j < nx; j++) RQ_IJ(Gq[2], ni, k, j) = RQ_IJ(w->Vx, nm, k, j);
+        for (size_t j = 0; j < nu; j++) RQ_IJ(Gq[2], ni, k, nx + j) = RQ_IJ(w->Vu, nm, k, j);
     }
     for (size_t k = 0; k < nd; k++) {
         size_t q = nm + k;
         RQ_IJ(Gq[0], ni, q, 2 * nm + k) = 1.0;
-        for (size_t j = 0; j < nx; j++) RQ_IJ(Gq[1], ni, q, j) = RQ_IJ(Dx, nd, k, j);
-        for (size_t j = 0; j < nu; j++) RQ_IJ(Gq[1], ni, q, nx + j) = RQ_IJ(Du, nd, k, j);
-        if (deriv_row(&RQ_IJ(Gq[1], ni, q, 0), ni, nx, nb, A, B, &RQ_IJ(Gq[2], ni, q, 0), ni)) {
-            why = RQ_LOWER_NUMERIC;
-            goto out;
-        }
+        for (size_t j = 0; j < nx; j++) RQ_IJ(Gq[1], ni, q, j) = RQ_IJ(w->Dx, nd, k, j);
+        for (size_t j = 0; j < nu; j++) RQ_IJ(Gq[1], ni, q, nx + j) = RQ_IJ(w->Du, nd, k, j);
+        if (deriv_row(&RQ_IJ(Gq[1], ni, q, 0), ni, nx, nb, w->A, w->B, &RQ_IJ(Gq[2], ni, q, 0), ni))
+            return RQ_LOWER_NUMERIC;
     }
     if (ns)
         for (int r = 0; r < 3; r++) {
             /* q_s = Rq q_(m,d) + Rb x_b, order by order */
-            rq_la_gemm('N', 'N', ns, nw, nr, 1.0, Rq, ns, Gq[r], ni, 0.0, Gq[r] + nr, ni);
-            rq_la_gemm('N', 'N', ns, nw, nb, 1.0, Rb, ns, Gb[r], nb, 1.0, Gq[r] + nr, ni);
+            rq_la_gemm('N', 'N', ns, nw, nr, 1.0, w->Rq, ns, Gq[r], ni, 0.0, Gq[r] + nr, ni);
+            rq_la_gemm('N', 'N', ns, nw, nb, 1.0, w->Rb, ns, Gb[r], nb, 1.0, Gq[r] + nr, ni);
         }
-    /* DOF maps: ports copy Gb, internal DOFs are P Gq */
-    double *Gi = pz(&pl, ni, nw);
-    if (pl.oom) goto nomem;
+    double *Gi = pz(pl, ni, nw);
+    if (pl->oom) return RQ_LOWER_NOMEM;
     for (int r = 0; r < 3; r++) {
-        rq_la_gemm('N', 'N', ni, nw, ni, 1.0, P, ni, Gq[r], ni, 0.0, Gi, ni);
+        rq_la_gemm('N', 'N', ni, nw, ni, 1.0, w->P, ni, Gq[r], ni, 0.0, Gi, ni);
         for (size_t j = 0; j < nw; j++) {
             for (size_t k = 0; k < nb; k++) RQ_IJ(Gx[r], n, allb[k], j) = RQ_IJ(Gb[r], nb, k, j);
             for (size_t k = 0; k < ni; k++) RQ_IJ(Gx[r], n, alli[k], j) = RQ_IJ(Gi, ni, k, j);
         }
     }
-    /* port forces F_b = M_b: acc + C_b: vel + K_b: disp */
-    double *F = pz(&pl, nb, nw);
-    double *Xb = pz(&pl, nb, n);
-    if (pl.oom) goto nomem;
-    const double *Xall[3] = {K, C, M};
+    return RQ_LOWER_OK;
+}
+
+/* The port forces F_b = M_b: acc + C_b: vel + K_b: disp and the declared
+ * outputs as rows of the maps: Y (ny-by-nw). */
+static rq_lower_why outputs(lw *w)
+{
+    const rq_network *net = w->net;
+    const size_t n = w->n, nb = w->nb, nw = w->nw, ny = w->ny;
+    const size_t *allb = net->bidx;
+    pool *pl = &w->pl;
+    double *F = pz(pl, nb, nw);
+    double *Xb = pz(pl, nb, n);
+    double *Y = w->Y = pz(pl, ny, nw);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    const double *Xall[3] = {net->K, net->C, net->M};
     for (int r = 0; r < 3; r++) {
         for (size_t j = 0; j < n; j++)
             for (size_t k = 0; k < nb; k++) RQ_IJ(Xb, nb, k, j) = RQ_IJ(Xall[r], n, allb[k], j);
-        rq_la_gemm('N', 'N', nb, nw, n, 1.0, Xb, nb, Gx[r], n, 1.0, F, nb);
+        rq_la_gemm('N', 'N', nb, nw, n, 1.0, Xb, nb, w->Gx[r], n, 1.0, F, nb);
     }
-    /* outputs Y (ny-by-nw) */
-    const size_t ny = net->ny;
-    double *Y = pz(&pl, ny, nw);
-    if (pl.oom) goto nomem;
     for (size_t o = 0; o < ny; o++) {
         size_t d = net->out_dof[o];
         if (net->out_q[o] == RQ_Q_FORCE) {
@@ -495,12 +565,21 @@ static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
             while (k < nb && allb[k] != d) k++;
             for (size_t j = 0; j < nw; j++) RQ_IJ(Y, ny, o, j) = RQ_IJ(F, nb, k, j);
         } else {
-            for (size_t j = 0; j < nw; j++) RQ_IJ(Y, ny, o, j) = RQ_IJ(Gx[net->out_q[o]], n, d, j);
+            for (size_t j = 0; j < nw; j++) RQ_IJ(Y, ny, o, j) = RQ_IJ(w->Gx[net->out_q[o]], n, d, j);
         }
     }
-    /* keep displacement and velocity inputs, and the acceleration inputs used */
-    unsigned char *keep = pany(&pl, nu);
-    if (pl.oom) goto nomem;
+    return RQ_LOWER_OK;
+}
+
+/* Copy the state space into the network, keeping the displacement and
+ * velocity inputs and the acceleration inputs some row uses. */
+static rq_lower_why commit(lw *w)
+{
+    rq_network *net = w->net;
+    const size_t nb = w->nb, nx = w->nx, nu = w->nu, ny = w->ny;
+    const double *B = w->B, *Y = w->Y;
+    unsigned char *keep = pany(&w->pl, nu);
+    if (w->pl.oom) return RQ_LOWER_NOMEM;
     size_t nuk = 0;
     for (size_t j = 0; j < nu; j++) {
         keep[j] = j < 2 * nb;
@@ -518,10 +597,10 @@ static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
     net->in_port = rq_calloc(nuk ? nuk : 1, sizeof(size_t));
     net->in_order = rq_calloc(nuk ? nuk : 1, sizeof(int));
     net->state_name = rq_calloc(nx ? nx : 1, sizeof(char *));
-    if (!net->A || !net->B || !net->Cy || !net->Dy || !net->input_name || !net->in_port ||
-        !net->in_order || !net->state_name)
-        goto nomem;
-    memcpy(net->A, A, nx * nx * sizeof(double));
+    if (!net->A || !net->B || !net->Cy || !net->Dy || !net->input_name || !net->in_port || !net->in_order ||
+        !net->state_name)
+        return RQ_LOWER_NOMEM;
+    memcpy(net->A, w->A, nx * nx * sizeof(double));
     for (size_t j = 0; j < nx; j++)
         for (size_t o = 0; o < ny; o++) RQ_IJ(net->Cy, ny, o, j) = RQ_IJ(Y, ny, o, j);
     static const char *const order_name[3] = {"displacement", "velocity", "acceleration"};
@@ -532,113 +611,129 @@ static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
         net->in_port[c] = j % nb;
         net->in_order[c] = (int)(j / nb);
         net->input_name[c] = xprintf2(net->port_label[j % nb], ".", order_name[j / nb]);
-        if (!net->input_name[c]) goto nomem;
+        if (!net->input_name[c]) return RQ_LOWER_NOMEM;
         c++;
     }
-    /* state names: a coordinate that is one DOF is named after it */
+    return RQ_LOWER_OK;
+}
+
+/* State names: a coordinate that is one DOF is named after it, the others
+ * q1, q2, ...; massive ones have a displacement and a velocity state. */
+static rq_lower_why state_names(lw *w)
+{
+    rq_network *net = w->net;
+    const size_t ni = w->ni, nm = w->nm, nr = w->nr;
+    const size_t *alli = net->iidx;
     for (size_t k = 0; k < nr; k++) {
         long dof = -1;
         int count = 0;
         for (size_t i = 0; i < ni; i++)
-            if (RQ_IJ(P, ni, i, k) != 0.0) {
+            if (RQ_IJ(w->P, ni, i, k) != 0.0) {
                 count++;
-                if (fabs(RQ_IJ(P, ni, i, k)) == 1.0) dof = (long)alli[i];
+                if (fabs(RQ_IJ(w->P, ni, i, k)) == 1.0) dof = (long)alli[i];
             }
         char base[64];
         const char *bname;
         char *owned = NULL;
         if (count == 1 && dof >= 0) {
-            owned = xprintf2(net->dof_node[dof], *net->dof_comp[dof] ? "." : "",
-                             net->dof_comp[dof]);
-            if (!owned) goto nomem;
+            owned = xprintf2(net->dof_node[dof], *net->dof_comp[dof] ? "." : "", net->dof_comp[dof]);
+            if (!owned) return RQ_LOWER_NOMEM;
             bname = owned;
         } else {
             snprintf(base, sizeof base, "q%zu", k + 1);
             bname = base;
         }
+        int ok;
         if (k < nm) {
             net->state_name[k] = xprintf2(bname, ".", "displacement");
             net->state_name[nm + k] = xprintf2(bname, ".", "velocity");
-            if (!net->state_name[k] || !net->state_name[nm + k]) {
-                rq_free(owned);
-                goto nomem;
-            }
+            ok = net->state_name[k] && net->state_name[nm + k];
         } else {
             net->state_name[nm + k] = xprintf2(bname, ".", "displacement");
-            if (!net->state_name[nm + k]) {
-                rq_free(owned);
-                goto nomem;
-            }
+            ok = net->state_name[nm + k] != NULL;
         }
         rq_free(owned);
+        if (!ok) return RQ_LOWER_NOMEM;
     }
+    return RQ_LOWER_OK;
+}
 
-    /* step 4: rigid-body modes = nullity g of the condensed static stiffness
-     * Krr (Jacobi-scaled so that translations and rotations compare).  Each
-     * null vector phi gives one zero pole when damped (phi' C phi > 0: a
-     * massless drift or a mass on a damper only) and two when not (a free
-     * rigid body: a Jordan pair), so A has 2g - rank(N' C N) zero poles. */
+/* Step 4: rigid-body modes = nullity g of the condensed static stiffness
+ * Krr (Jacobi-scaled so that translations and rotations compare).  Each
+ * null vector phi gives one zero pole when damped (phi' C phi > 0: a
+ * massless drift or a mass on a damper only) and two when not (a free
+ * rigid body: a Jordan pair), so A has 2g - rank(N' C N) zero poles. */
+static rq_lower_why rigid_modes(lw *w)
+{
+    rq_network *net = w->net;
+    const size_t ni = w->ni, nr = w->nr;
+    pool *pl = &w->pl;
     net->nrigid = 0;
     net->nzero = 0;
-    if (nr) {
-        double *S = pz(&pl, nr, nr), *sv = pz(&pl, nr, 1), *sc = pz(&pl, nr, 1);
-        double *Vt = pz(&pl, nr, nr), *N = pz(&pl, nr, nr);
-        if (pl.oom) goto nomem;
-        for (size_t i = 0; i < nr; i++) {
-            double d = fabs(RQ_IJ(Krr, nr, i, i));
-            sc[i] = d > 0.0 ? 1.0 / sqrt(d) : 1.0;
-        }
-        for (size_t j = 0; j < nr; j++)
-            for (size_t i = 0; i < nr; i++) RQ_IJ(S, nr, i, j) = sc[i] * RQ_IJ(Krr, nr, i, j) * sc[j];
-        la = rq_la_svd(nr, nr, S, nr, sv, Vt);
-        if (la) {
-            why = la == RQ_LA_NOMEM ? RQ_LOWER_NOMEM : RQ_LOWER_NUMERIC;
-            goto out;
-        }
-        size_t g = 0;
-        for (size_t k = 0; k < nr; k++) {
-            if (sv[k] > RQ_NET_NULL_SV_REL * sv[0] && sv[0] > 0.0) continue;
-            double nrm = 0.0;
-            for (size_t i = 0; i < nr; i++) {
-                double v = sc[i] * RQ_IJ(Vt, nr, k, i);
-                RQ_IJ(N, nr, i, g) = v;
-                nrm += v * v;
-            }
-            nrm = sqrt(nrm);
-            for (size_t i = 0; i < nr; i++) RQ_IJ(N, nr, i, g) /= nrm;
-            g++;
-        }
-        net->nrigid = g;
-        size_t rank = 0;
-        if (g) {
-            double *Crr = pz(&pl, nr, nr), *W = pz(&pl, nr, g), *G = pz(&pl, g, g), *w = pz(&pl, g, 1);
-            if (pl.oom) goto nomem;
-            for (size_t j = 0; j < nr; j++)
-                for (size_t i = 0; i < nr; i++) RQ_IJ(Crr, nr, i, j) = RQ_IJ(Cqq, ni, i, j);
-            rq_la_gemm('N', 'N', nr, g, nr, 1.0, Crr, nr, N, nr, 0.0, W, nr);
-            rq_la_gemm('T', 'N', g, g, nr, 1.0, N, nr, W, nr, 0.0, G, g);
-            la = rq_la_syev(g, G, g, w);
-            if (la) {
-                why = la == RQ_LA_NOMEM ? RQ_LOWER_NOMEM : RQ_LOWER_NUMERIC;
-                goto out;
-            }
-            double cref = maxabs(Crr, nr, nr, nr);
-            for (size_t k = 0; k < g; k++) rank += w[k] > RQ_NET_MASS_REL * cref;
-        }
-        net->nzero = 2 * g - rank;
-        if (net->nzero > nx) net->nzero = nx;
+    if (!nr) return RQ_LOWER_OK;
+    const double *Krr = w->Krr;
+    double *S = pz(pl, nr, nr), *sv = pz(pl, nr, 1), *sc = pz(pl, nr, 1);
+    double *Vt = pz(pl, nr, nr), *N = pz(pl, nr, nr);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    for (size_t i = 0; i < nr; i++) {
+        double d = fabs(RQ_IJ(Krr, nr, i, i));
+        sc[i] = d > 0.0 ? 1.0 / sqrt(d) : 1.0;
     }
-    why = RQ_LOWER_OK;
-    goto out;
-nomem:
-    why = RQ_LOWER_NOMEM;
-out:
-    rq_lu_free(&Lm);
-    rq_lu_free(&Ld);
-    rq_lu_free(&Ls);
-    pool_free(&pl);
+    for (size_t j = 0; j < nr; j++)
+        for (size_t i = 0; i < nr; i++) RQ_IJ(S, nr, i, j) = sc[i] * RQ_IJ(Krr, nr, i, j) * sc[j];
+    if ((w->la = rq_la_svd(nr, nr, S, nr, sv, Vt)) != RQ_LA_OK) return solve_why(w->la);
+    size_t g = 0;
+    for (size_t k = 0; k < nr; k++) {
+        if (sv[k] > RQ_NET_NULL_SV_REL * sv[0] && sv[0] > 0.0) continue;
+        double nrm = 0.0;
+        for (size_t i = 0; i < nr; i++) {
+            double v = sc[i] * RQ_IJ(Vt, nr, k, i);
+            RQ_IJ(N, nr, i, g) = v;
+            nrm += v * v;
+        }
+        nrm = sqrt(nrm);
+        for (size_t i = 0; i < nr; i++) RQ_IJ(N, nr, i, g) /= nrm;
+        g++;
+    }
+    net->nrigid = g;
+    size_t rank = 0;
+    if (g) {
+        double *Crr = pz(pl, nr, nr), *W = pz(pl, nr, g), *G = pz(pl, g, g), *ev = pz(pl, g, 1);
+        if (pl->oom) return RQ_LOWER_NOMEM;
+        for (size_t j = 0; j < nr; j++)
+            for (size_t i = 0; i < nr; i++) RQ_IJ(Crr, nr, i, j) = RQ_IJ(w->Cqq, ni, i, j);
+        rq_la_gemm('N', 'N', nr, g, nr, 1.0, Crr, nr, N, nr, 0.0, W, nr);
+        rq_la_gemm('T', 'N', g, g, nr, 1.0, N, nr, W, nr, 0.0, G, g);
+        if ((w->la = rq_la_syev(g, G, g, ev)) != RQ_LA_OK) return solve_why(w->la);
+        double cref = maxabs(Crr, nr, nr, nr);
+        for (size_t k = 0; k < g; k++) rank += ev[k] > RQ_NET_MASS_REL * cref;
+    }
+    net->nzero = 2 * g - rank;
+    if (net->nzero > w->nx) net->nzero = w->nx;
+    return RQ_LOWER_OK;
+}
+
+static rq_lower_why lower(rq_network *net, rq_lower_fail *fail)
+{
+    static rq_lower_why (*const phase[])(lw *) = {coordinates, transform,   condense,    state_space, kinematics,
+                                                  outputs,     commit,      state_names, rigid_modes};
+    lw w;
+    memset(&w, 0, sizeof w);
+    w.net = net;
+    w.fail = fail;
+    w.n = net->n;
+    w.nb = net->nb;
+    w.ni = net->ni;
+    w.ny = net->ny;
+    rq_lower_why why = RQ_LOWER_OK;
+    for (size_t k = 0; k < sizeof phase / sizeof phase[0] && why == RQ_LOWER_OK; k++)
+        why = phase[k](&w);
+    rq_lu_free(&w.Lm);
+    rq_lu_free(&w.Ld);
+    rq_lu_free(&w.Ls);
+    pool_free(&w.pl);
     fail->why = why;
-    fail->la = la;
+    fail->la = w.la;
     return why;
 }
 

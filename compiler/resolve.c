@@ -21,6 +21,7 @@
  * `use: other.yaml` at the top of a document makes it other.yaml with this
  * document's params overriding other.yaml's; include cycles are errors.
  */
+#include <pthread.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -599,16 +600,19 @@ const char *rq_path_join(rq_session *s, const char *base, const char *rel)
     return rq_sprintf(s, "%.*s/%s", (int)(slash - base), base, rel);
 }
 
+/* The document kinds are the schema files' stems (not "common"), found once
+ * per process: pthread_once, so that sessions in several threads can load
+ * their first documents at the same time. */
 static const char *known_kinds[16];
 static size_t nknown;
+static pthread_once_t kinds_once = PTHREAD_ONCE_INIT;
 
-static void collect_kinds(void)
+static void find_kinds(void)
 {
-    if (nknown) return;
+    static char names[16][32];
     for (const rq_schema_file *f = rq_schema_files; f->name && nknown < 16; f++) {
         const char *dot = strstr(f->name, ".schema.json");
         if (!dot || strchr(f->name, '.') != dot || !strncmp(f->name, "common", 6)) continue;
-        static char names[16][32];
         size_t n = (size_t)(dot - f->name);
         if (n >= 32) continue;
         memcpy(names[nknown], f->name, n);
@@ -617,6 +621,8 @@ static void collect_kinds(void)
         nknown++;
     }
 }
+
+static void collect_kinds(void) { pthread_once(&kinds_once, find_kinds); }
 
 static const char *base_name(rq_session *s, const char *path)
 {

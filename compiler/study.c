@@ -489,8 +489,8 @@ rq_status rq_study_load(rq_session *s, const char *path, rq_study **out)
 {
     *out = NULL;
     rq_doc *doc = rq_doc_load(s, path, "study", NULL, NULL, rq_nospan);
-    if (!doc) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
-    return rq_study_elaborate(s, doc, out);
+    if (!doc) return rq_session_fail(s, s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT, NULL);
+    return rq_session_fail(s, rq_study_elaborate(s, doc, out), NULL);
 }
 
 /* `rideq check` of the study-level kinds: elaborate what can stand alone. */

@@ -356,17 +356,29 @@ rq_status rq_iso_axis_factor(rq_posture p, rq_location l, rq_purpose pu, rq_axis
 
 /* ---- comfort, health, sickness ------------------------------------------ */
 
+/* The comfort reactions of Annex C.2.3, the one table rideq has (ratings,
+ * reports and the figures' bands all read it); lo < 0 means "less than
+ * hi", hi < 0 "greater than lo". */
+static const struct {
+    double lo, hi;
+    const char *label;
+} cls[RQ_ISO_COMFORT_MAX] = {
+    {-1, 0.315, "not uncomfortable"},  {0.315, 0.63, "a little uncomfortable"},
+    {0.5, 1.0, "fairly uncomfortable"}, {0.8, 1.6, "uncomfortable"},
+    {1.25, 2.5, "very uncomfortable"},  {2.0, -1, "extremely uncomfortable"},
+};
+
+int rq_iso_comfort_band(int k, double *lo, double *hi, const char **label)
+{
+    if (k < 0 || k >= RQ_ISO_COMFORT_MAX) return 0;
+    if (lo) *lo = cls[k].lo < 0 ? 0.0 : cls[k].lo;
+    if (hi) *hi = cls[k].hi < 0 ? INFINITY : cls[k].hi;
+    if (label) *label = cls[k].label;
+    return 1;
+}
+
 int rq_iso_comfort_classes(double a_v, const char **labels)
 {
-    /* Annex C.2.3; lo < 0 means "less than hi", hi < 0 "greater than lo" */
-    static const struct {
-        double lo, hi;
-        const char *label;
-    } cls[RQ_ISO_COMFORT_MAX] = {
-        {-1, 0.315, "not uncomfortable"},  {0.315, 0.63, "a little uncomfortable"},
-        {0.5, 1.0, "fairly uncomfortable"}, {0.8, 1.6, "uncomfortable"},
-        {1.25, 2.5, "very uncomfortable"},  {2.0, -1, "extremely uncomfortable"},
-    };
     int n = 0;
     if (!(a_v >= 0) || !isfinite(a_v)) return 0;
     for (int i = 0; i < RQ_ISO_COMFORT_MAX; i++) {

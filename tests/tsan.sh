@@ -13,7 +13,12 @@ cd "$(dirname "$0")/.."
 B=build/sanitize-thread
 make -s -j2 SANITIZE=thread all $B/tests/test_threads $B/tests/test_frf $B/tests/test_enumerate $B/tests/test_sweep
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
-export TSAN_OPTIONS
+# OpenBLAS's own worker threads synchronise in code ThreadSanitizer does not
+# see (it is not instrumented), so a threaded BLAS reads as racy; rideq runs
+# it single-threaded (rq_blas_set_threads, which the command calls), and the
+# unit tests that do not call it get the same from the environment.
+OPENBLAS_NUM_THREADS=1
+export TSAN_OPTIONS OPENBLAS_NUM_THREADS
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 for t in test_threads test_frf test_enumerate test_sweep; do
@@ -29,6 +34,7 @@ echo "tsan: rideq run --overall (enumeration and report)"
 echo "tsan: rideq sweep --jobs 2"
 "$R" sweep examples/helicopter/sweep-msa.yaml --jobs 2 -o "$T/sweep" >/dev/null 2>"$T/sweep.err" || { cat "$T/sweep.err"; exit 1; }
 echo "tsan: rideq batch --jobs 2"
-"$R" batch examples/helicopter/study.yaml examples/large-cabin/study.yaml --jobs 2 -o "$T/batch" >/dev/null \
+printf 'rideq: 1\nkind: study\nuse: %s/tests/cli/data/den-hartog/study.yaml\n' "$PWD" > "$T/den-hartog.yaml"
+"$R" batch examples/helicopter/study.yaml "$T/den-hartog.yaml" --jobs 2 -o "$T/batch" >/dev/null \
   2>"$T/batch.err" || { cat "$T/batch.err"; exit 1; }
 echo "tsan: clean"

@@ -14,6 +14,7 @@
  * 1e-14); 1e-9 is the requirement of the issue, which leaves five orders of
  * magnitude for the interface conditioning (cond up to ~1e3 here).
  */
+#include <stdatomic.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -512,10 +513,11 @@ static void test_search_large(void **state)
     rq_study_free(st);
 }
 
+/* Called from the worker threads at once (rq_overall_options.stop). */
 static int stop_after(void *ctx)
 {
-    int *n = ctx;
-    return --*n < 0;
+    atomic_int *n = ctx;
+    return atomic_fetch_sub(n, 1) - 1 < 0;
 }
 
 typedef struct prog {
@@ -543,7 +545,8 @@ static void test_interrupt_and_progress(void **state)
         o.method = m ? RQ_OVERALL_SEARCH : RQ_OVERALL_EXHAUSTIVE;
         o.refactor_depth = 2;
         o.nthreads = 2;
-        int budget = 5;
+        atomic_int budget;
+        atomic_init(&budget, 5);
         o.stop = stop_after;
         o.ctx = &budget;
         rq_overall *ov = NULL;

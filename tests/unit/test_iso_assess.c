@@ -110,6 +110,29 @@ static void test_k_factors(void **state)
 
 static int classes(double av, const char **out) { return rq_iso_comfort_classes(av, out); }
 
+/* The bands (what the report draws) are the standard's Annex C.2.3 ranges
+ * and name the same classes the rating gives inside them. */
+static void test_comfort_bands(void **state)
+{
+    (void)state;
+    static const double want[RQ_ISO_COMFORT_MAX][2] = {{0, 0.315}, {0.315, 0.63}, {0.5, 1.0},
+                                                       {0.8, 1.6}, {1.25, 2.5},   {2.0, INFINITY}};
+    const char *c[RQ_ISO_COMFORT_MAX];
+    for (int k = 0; k < RQ_ISO_COMFORT_MAX; k++) {
+        double lo, hi;
+        const char *label;
+        assert_int_equal(rq_iso_comfort_band(k, &lo, &hi, &label), 1);
+        assert_true(lo == want[k][0] && hi == want[k][1]);
+        /* the middle of a band that overlaps no other is that class alone */
+        double mid = isfinite(hi) ? 0.5 * (lo + hi) : 2 * lo;
+        int n = classes(mid, c), found = 0;
+        for (int i = 0; i < n; i++) found |= strcmp(c[i], label) == 0;
+        assert_true(found);
+    }
+    assert_int_equal(rq_iso_comfort_band(-1, NULL, NULL, NULL), 0);
+    assert_int_equal(rq_iso_comfort_band(RQ_ISO_COMFORT_MAX, NULL, NULL, NULL), 0);
+}
+
 static void test_comfort_classes(void **state)
 {
     (void)state;
@@ -410,7 +433,7 @@ static void test_csv_allocation_failure(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_k_factors),      cmocka_unit_test(test_comfort_classes),
+        cmocka_unit_test(test_k_factors),      cmocka_unit_test(test_comfort_classes), cmocka_unit_test(test_comfort_bands),
         cmocka_unit_test(test_health_and_sickness), cmocka_unit_test(test_csv_good),
         cmocka_unit_test(test_csv_errors),     cmocka_unit_test(test_csv_allocation_failure),
     };
