@@ -135,6 +135,8 @@ static double relerr(size_t k, const rq_cplx *a, const rq_cplx *b)
 
 int main(void)
 {
+    /* as the rideq command does at start (rideq.h, rq_blas_set_threads) */
+    rq_blas_set_threads(1);
     const char *mode = getenv("BENCH");
     int smoke = mode && strcmp(mode, "smoke") == 0;
     size_t sizes_full[] = {200, 1000, 2000, 4000}, sizes_smoke[] = {120};

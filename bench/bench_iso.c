@@ -94,6 +94,8 @@ static double run(double seconds, double fs, size_t nch, double *aw_z)
 
 int main(void)
 {
+    /* as the rideq command does at start (rideq.h, rq_blas_set_threads) */
+    rq_blas_set_threads(1);
     const char *mode = getenv("BENCH");
     int smoke = mode && strcmp(mode, "smoke") == 0;
     double fs = 1000, hour = smoke ? 60 : 3600, part = hour / 10;

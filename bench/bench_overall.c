@@ -80,6 +80,8 @@ static int same_rows(const rq_overall *a, const rq_overall *b, size_t nseats)
 
 int main(void)
 {
+    /* as the rideq command does at start (rideq.h, rq_blas_set_threads) */
+    rq_blas_set_threads(1);
     const char *mode = getenv("BENCH");
     int smoke = mode && !strcmp(mode, "smoke");
     const char *path = smoke ? "examples/helicopter/study.yaml" : "examples/large-cabin/study.yaml";

@@ -39,6 +39,8 @@ static char *slurp(const char *path)
 
 int main(void)
 {
+    /* as the rideq command does at start (rideq.h, rq_blas_set_threads) */
+    rq_blas_set_threads(1);
     const char *mode = getenv("BENCH");
     int smoke = mode && !strcmp(mode, "smoke");
     rq_session *s = rq_session_new();
