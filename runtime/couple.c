@@ -12,19 +12,24 @@
  * A network's port force is the force the plant applies to it, F = Z u, so
  * the plant feels -F: u = H (f - Z u).  The cost per configuration is set by
  * the interface size, not by the plant size; H is computed once per study.
- * Seat rating points follow from each seat network's port motion.
+ * Seat rating points follow from each seat network's port motion.  The
+ * assembly of Z_PP and the factorisation of I + H_PP Z_PP with its
+ * conditioning test are runtime/interface.c, shared with the overall rating.
  *
  * Monolithic (the check).  One linear system per harmonic in the plant's own
  * unknowns z (E(jw) z = Bin f: state space or structural form) and the
  * states of every attached network in its state-space form, with the port
  * motions u = Cout z fed in and the port forces fed back.  Nothing of the
- * interface path (receptances, condensed stiffness) is used.
+ * interface path (receptances, condensed stiffness) is used; its system is
+ * held to the same conditioning limit (RQ_LA_RCOND_MIN, la.h), so that the
+ * check never accepts what the interface path refuses.
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "frf.h"
+#include "interface.h"
 #include "mem.h"
 #include "study.h"
 
@@ -143,38 +148,6 @@ fail:
     return rc;
 }
 
-static rq_cplx jw_pow(double omega, int order)
-{
-    rq_cplx r = 1;
-    for (int k = 0; k < order; k++) r *= I * omega;
-    return r;
-}
-
-/* The network that represents seat s in occupancy state o. */
-static const rq_rt_seatnet *seat_net(const rq_rt_seat *seat, int occupied)
-{
-    return occupied && seat->has_occupant ? &seat->occupied : &seat->empty;
-}
-
-/* Z += the network's dynamic stiffness scattered onto P. */
-static rq_status scatter_Z(const rq_interface *ifc, const rq_rt_attach *a, double omega, rq_cplx *Z, size_t ldz,
-                           rq_cplx *work, char *err, size_t errlen)
-{
-    size_t np = a->nports;
-    double rc;
-    rq_status s = rq_network_dynstiff(a->net, 0.0, omega, (double *)work, np, &rc);
-    if (s != RQ_OK) {
-        if (s == RQ_ERR_NUMERIC)
-            snprintf(err, errlen, "'%s' has a pole at %.6g Hz with its ports held: its dynamic stiffness is "
-                     "singular", a->name, omega / (2 * M_PI));
-        return s;
-    }
-    for (size_t j = 0; j < np; j++)
-        for (size_t i = 0; i < np; i++)
-            Z[(size_t)ifc->pidx[a->chan[i]] + (size_t)ifc->pidx[a->chan[j]] * ldz] += work[i + j * np];
-    return RQ_OK;
-}
-
 static size_t max_ports(const rq_rt_study *st, size_t conf)
 {
     size_t m = 1;
@@ -218,39 +191,22 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
     for (size_t h = 0; h < st->nh; h++) {
         double omega = 2 * M_PI * st->h[h].f_hz;
         const rq_cplx *G = ifc->G + h * nr * (nP + ifc->nL);
-        const rq_cplx *f = ifc->f + h * ifc->nL;
         memset(Z, 0, nP * nP * sizeof *Z);
         for (size_t d = 0; d < st->conf[conf].ndev; d++)
-            if ((rc = scatter_Z(ifc, &st->conf[conf].dev[d], omega, Z, nP, work, err, errlen)) != RQ_OK) goto done;
+            if ((rc = rq_interface_scatter(ifc, &st->conf[conf].dev[d], omega, Z, nP, work, err, errlen)) != RQ_OK)
+                goto done;
         for (size_t s = 0; s < st->nseats; s++) {
-            const rq_rt_seatnet *sn = seat_net(&st->seat[s], occ[s]);
-            if ((rc = scatter_Z(ifc, &sn->at, omega, Z, nP, work, err, errlen)) != RQ_OK) goto done;
+            const rq_rt_seatnet *sn = rq_seat_net(&st->seat[s], occ[s]);
+            if ((rc = rq_interface_scatter(ifc, &sn->at, omega, Z, nP, work, err, errlen)) != RQ_OK) goto done;
         }
-        /* right-hand side u0 = H_PL f and sensors y0 = H_SL f */
-        for (size_t i = 0; i < nr; i++) {
-            rq_cplx acc = 0;
-            for (size_t j = 0; j < ifc->nL; j++) acc += G[i + (nP + j) * nr] * f[j];
-            if (i < nP) u[i] = acc;
-            else ys[i - nP] = acc;
-        }
-        /* S = I + H_PP Z */
-        rq_la_zgemm('N', 'N', nP, nP, nP, 1.0, G, nr, Z, nP, 0.0, S, nP);
-        for (size_t i = 0; i < nP; i++) S[i + i * nP] += 1.0;
-        rq_la_err le = rq_zlu_factor(&lu, nP, S, nP);
-        if (le == RQ_LA_NOMEM) {
-            rc = RQ_ERR_NOMEM;
-            goto done;
-        }
+        rq_interface_loads(ifc, h, u, ys);
+        rc = rq_interface_factor(st, ifc, conf, h, Z, S, &lu, err, errlen);
+        if (rc == RQ_ERR_NOMEM) goto done;
         if (lu.rcond < out->rcond_min || h == 0) {
             out->rcond_min = lu.rcond;
             out->rcond_h = h;
         }
-        if (le != RQ_LA_OK || !(lu.rcond > 1e-14)) {
-            snprintf(err, errlen, "the interface system I + H Z of configuration '%s' is singular at %.6g Hz "
-                     "(reciprocal condition %.3g)", st->conf[conf].name, st->h[h].f_hz, lu.rcond);
-            rc = RQ_ERR_NUMERIC;
-            goto done;
-        }
+        if (rc != RQ_OK) goto done;
         if (rq_zlu_solve(&lu, 1, u, nP) != RQ_LA_OK) {
             rc = RQ_ERR_NUMERIC;
             goto done;
@@ -261,7 +217,7 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
         if (nS) rq_la_zgemm('N', 'N', nS, 1, nP, -1.0, G + nP, nr, Zu, nP, 1.0, ys, nS);
         for (size_t s = 0; s < st->nseats; s++) {
             const rq_rt_seat *seat = &st->seat[s];
-            const rq_rt_seatnet *sn = seat_net(seat, occ[s]);
+            const rq_rt_seatnet *sn = rq_seat_net(seat, occ[s]);
             rq_cplx *acc = out->acc + 3 * (h + s * st->nh);
             for (int a = 0; a < 2; a++) {
                 long o = seat->floor_out[a];
@@ -273,7 +229,7 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
                 snprintf(err, errlen, "seat '%s': its network has a pole at %.6g Hz", seat->name, st->h[h].f_hz);
                 goto done;
             }
-            acc[2] = y[sn->rate_out] * jw_pow(omega, 2 - sn->rate_order);
+            acc[2] = y[sn->rate_out] * rq_jw_pow(omega, 2 - sn->rate_order);
         }
     }
     rc = RQ_OK;
@@ -313,7 +269,7 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
     out->rcond_h = 0;
     if (!nets) return RQ_ERR_NOMEM;
     for (size_t d = 0; d < st->conf[conf].ndev; d++) nets[d].a = &st->conf[conf].dev[d];
-    for (size_t s = 0; s < st->nseats; s++) nets[st->conf[conf].ndev + s].a = &seat_net(&st->seat[s], occ[s])->at;
+    for (size_t s = 0; s < st->nseats; s++) nets[st->conf[conf].ndev + s].a = &rq_seat_net(&st->seat[s], occ[s])->at;
     size_t maxp = 0, maxu = 0;
     for (size_t k = 0; k < nnet; k++) {
         rq_network_statespace(nets[k].a->net, &nets[k].ss);
@@ -366,7 +322,7 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
             /* T = S(w) Cout_P: network inputs as functions of z */
             for (size_t q = 0; q < ss->nu; q++) {
                 size_t port = rq_network_input_port(net, q);
-                rq_cplx g = jw_pow(omega, rq_network_input_order(net, q));
+                rq_cplx g = rq_jw_pow(omega, rq_network_input_order(net, q));
                 for (size_t j = 0; j < n; j++) T[q + j * ss->nu] = g * Cout[pbase + port + j * nrow];
             }
             for (size_t p = 0; p < np; p++) {
@@ -406,9 +362,10 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
             out->rcond_min = lu.rcond;
             out->rcond_h = h;
         }
-        if (le != RQ_LA_OK || rq_zlu_solve(&lu, 1, b, N) != RQ_LA_OK) {
-            snprintf(err, errlen, "the monolithic system of configuration '%s' is singular at %.6g Hz",
-                     st->conf[conf].name, st->h[h].f_hz);
+        /* the interface path's test (RQ_LA_RCOND_MIN), so that the check
+         * does not accept a system the interface path refuses */
+        if (le != RQ_LA_OK || !(lu.rcond > RQ_LA_RCOND_MIN) || rq_zlu_solve(&lu, 1, b, N) != RQ_LA_OK) {
+            rq_coupled_singular(err, errlen, "monolithic system", st, conf, h, lu.rcond);
             rc = RQ_ERR_NUMERIC;
             goto done;
         }
@@ -421,7 +378,7 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
             mono_net *mn = &nets[st->conf[conf].ndev + s];
             const rq_statespace_view *ss = &mn->ss;
             const rq_network *net = mn->a->net;
-            const rq_rt_seatnet *sn = seat_net(&st->seat[s], occ[s]);
+            const rq_rt_seatnet *sn = rq_seat_net(&st->seat[s], occ[s]);
             rq_cplx *acc = out->acc + 3 * (h + s * st->nh);
             for (int a = 0; a < 2; a++) {
                 acc[a] = 0;
@@ -438,11 +395,11 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
             for (size_t q = 0; q < ss->nu; q++) {
                 if (ss->D[r + q * ss->ldd] == 0) continue;
                 size_t port = rq_network_input_port(net, q);
-                rq_cplx g = jw_pow(omega, rq_network_input_order(net, q)), up = 0;
+                rq_cplx g = rq_jw_pow(omega, rq_network_input_order(net, q)), up = 0;
                 for (size_t j = 0; j < n; j++) up += Cout[pbase + port + j * nrow] * b[j];
                 yv += ss->D[r + q * ss->ldd] * g * up;
             }
-            acc[2] = yv * jw_pow(omega, 2 - sn->rate_order);
+            acc[2] = yv * rq_jw_pow(omega, 2 - sn->rate_order);
             pbase += mn->a->nports;
         }
     }

@@ -65,6 +65,7 @@
 #include <unistd.h>
 
 #include "enumerate.h"
+#include "interface.h"
 #include "la_hess.h"
 #include "mem.h"
 #include "pool.h"
@@ -161,42 +162,7 @@ static void plan_free(plan *p)
     rq_free(p);
 }
 
-static const rq_rt_seatnet *seat_state(const rq_rt_seat *seat, int occupied)
-{
-    return occupied && seat->has_occupant ? &seat->occupied : &seat->empty;
-}
-
 static double omega_of(const rq_rt_study *st, size_t h) { return 2 * M_PI * st->h[h].f_hz; }
-
-static rq_cplx jw_pow(double omega, int order)
-{
-    rq_cplx r = 1;
-    for (int k = 0; k < order; k++) r *= I * omega;
-    return r;
-}
-
-/* Dynamic stiffness of a network at its ports (np x np, column-major). */
-static rq_status dynstiff(const rq_rt_attach *a, double omega, rq_cplx *Z, char *err, size_t errlen)
-{
-    double rc;
-    rq_status s = rq_network_dynstiff(a->net, 0.0, omega, (double *)Z, a->nports, &rc);
-    if (s == RQ_ERR_NUMERIC)
-        snprintf(err, errlen, "'%s' has a pole at %.6g Hz with its ports held: its dynamic stiffness is singular",
-                 a->name, omega / (2 * M_PI));
-    return s;
-}
-
-static rq_status scatter(const rq_interface *ifc, const rq_rt_attach *a, double omega, rq_cplx *Z, rq_cplx *work,
-                         char *err, size_t errlen)
-{
-    rq_status s = dynstiff(a, omega, work, err, errlen);
-    if (s != RQ_OK) return s;
-    size_t np = a->nports, nP = ifc->nP;
-    for (size_t j = 0; j < np; j++)
-        for (size_t i = 0; i < np; i++)
-            Z[(size_t)ifc->pidx[a->chan[i]] + (size_t)ifc->pidx[a->chan[j]] * nP] += work[i + j * np];
-    return RQ_OK;
-}
 
 typedef struct fsort {
     double f;
@@ -242,7 +208,7 @@ static rq_status harmonic_groups(plan *p, double *gf)
 static rq_status seat_coef(plan *p, const rq_rt_seat *seat, int occupied, const size_t *prow, const double *kwz,
                            const size_t *hgroup, char *err, size_t errlen)
 {
-    const rq_rt_seatnet *sn = seat_state(seat, occupied);
+    const rq_rt_seatnet *sn = rq_seat_net(seat, occupied);
     zcoef *z = &p->rs[seat - p->st->seat].z[occupied];
     size_t np = sn->at.nports, no = rq_network_output_count(sn->at.net);
     if (sn->rate_out < 0 || (size_t)sn->rate_out >= no) {
@@ -259,7 +225,7 @@ static rq_status seat_coef(plan *p, const rq_rt_seat *seat, int occupied, const 
     for (size_t k = 0; k < np; k++) z->row[k] = prow[p->ifc->pidx[sn->at.chan[k]]];
     for (size_t h = 0; h < p->nh; h++) {
         double omega = omega_of(p->st, h);
-        rq_cplx g = jw_pow(omega, 2 - sn->rate_order) * kwz[hgroup[h]];
+        rq_cplx g = rq_jw_pow(omega, 2 - sn->rate_order) * kwz[hgroup[h]];
         for (size_t k = 0; k < np; k++) {
             memset(xp, 0, np * sizeof *xp);
             xp[k] = 1;
@@ -294,10 +260,10 @@ static rq_status plan_conf(plan *p, size_t c, rq_cplx *work, char *err, size_t e
         rq_cplx *Z = p->Z0[c] + h * nP * nP;
         rq_status rc;
         for (size_t d = 0; d < st->conf[c].ndev; d++)
-            if ((rc = scatter(p->ifc, &st->conf[c].dev[d], omega, Z, work, err, errlen)) != RQ_OK) return rc;
+            if ((rc = rq_interface_scatter(p->ifc, &st->conf[c].dev[d], omega, Z, nP, work, err, errlen)) != RQ_OK) return rc;
         for (size_t s = 0; s < st->nseats; s++)
-            if ((rc = scatter(p->ifc, &seat_state(&st->seat[s], st->seat[s].crew)->at, omega, Z, work, err,
-                              errlen)) != RQ_OK)
+            if ((rc = rq_interface_scatter(p->ifc, &rq_seat_net(&st->seat[s], st->seat[s].crew)->at, omega, Z, nP,
+                                           work, err, errlen)) != RQ_OK)
                 return rc;
     }
     return RQ_OK;
@@ -325,7 +291,7 @@ static rq_status plan_new(const rq_rt_study *st, const rq_interface *ifc, const 
     p->nL = ifc->nL;
     p->nh = st->nh;
     p->nseats = st->nseats;
-    size_t nP = p->nP, nS = p->nS, nh = p->nh, nr = nP + nS;
+    size_t nP = p->nP, nS = p->nS, nh = p->nh;
     size_t maxp = 1;
     for (size_t c = 0; c < st->nconf; c++)
         for (size_t d = 0; d < st->conf[c].ndev; d++)
@@ -411,7 +377,7 @@ static rq_status plan_new(const rq_rt_study *st, const rq_interface *ifc, const 
             double omega = omega_of(st, h);
             for (int o = 0; o < 2; o++) {
                 const rq_rt_attach *a = o ? &seat->occupied.at : &seat->empty.at;
-                if ((rc = dynstiff(a, omega, work, err, errlen)) != RQ_OK) goto fail_rc;
+                if ((rc = rq_interface_dynstiff(a, omega, work, err, errlen)) != RQ_OK) goto fail_rc;
                 size_t np = a->nports;
                 for (size_t j = 0; j < np; j++)
                     for (size_t i = 0; i < np; i++) {
@@ -489,15 +455,7 @@ static rq_status plan_new(const rq_rt_study *st, const rq_interface *ifc, const 
         }
     }
     /* loads through the plant alone */
-    for (size_t h = 0; h < nh; h++) {
-        const rq_cplx *G = ifc->G + h * nr * (nP + p->nL), *f = ifc->f + h * p->nL;
-        for (size_t i = 0; i < nr; i++) {
-            rq_cplx acc = 0;
-            for (size_t j = 0; j < p->nL; j++) acc += G[i + (nP + j) * nr] * f[j];
-            if (i < nP) p->u0[h * nP + i] = acc;
-            else p->y0[h * nS + i - nP] = acc;
-        }
-    }
+    for (size_t h = 0; h < nh; h++) rq_interface_loads(ifc, h, p->u0 + h * nP, p->y0 + h * nS);
     for (size_t c = 0; c < st->nconf; c++)
         if (want[c] && (rc = plan_conf(p, c, work, err, errlen)) != RQ_OK) goto fail_rc;
     rq_free(prow);
@@ -618,6 +576,17 @@ static void seat_list(const plan *p, const unsigned char *occ, char *buf, size_t
     if (!off) snprintf(buf, n, "(none)");
 }
 
+/* Name the seated passengers after the message of a refused interface
+ * system (the same text as one snprintf of the whole, truncation too). */
+static void with_passengers(const plan *p, const unsigned char *occ, char *err, size_t errlen)
+{
+    char seats[256];
+    if (!errlen) return;
+    seat_list(p, occ, seats, sizeof seats);
+    size_t n = strlen(err);
+    snprintf(err + n, errlen - n, " with passengers in %s", seats);
+}
+
 /* The state of occupancy occ (per passenger seat) from scratch, columns
  * col0 … mcols-1: Z_PP assembled, I + H_PP Z_PP factored (zgetrf), then
  * u for the loads and for unit forces at the columns' channels. */
@@ -636,27 +605,16 @@ static rq_status fresh(const plan *p, size_t conf, const unsigned char *occ, siz
             for (size_t b = 0; b < k; b++)
                 for (size_t a = 0; a < k; a++) w->Z[p->colP[c0 + a] + p->colP[c0 + b] * nP] += D[a + b * k];
         }
-        rq_la_zgemm('N', 'N', nP, nP, nP, 1.0, G, nr, w->Z, nP, 0.0, w->S, nP);
-        for (size_t i = 0; i < nP; i++) w->S[i + i * nP] += 1.0;
         rq_zlu lu;
-        rq_la_err le = rq_zlu_factor(&lu, nP, w->S, nP);
-        if (le == RQ_LA_NOMEM) {
+        rq_status rc = rq_interface_factor(p->st, p->ifc, conf, h, w->Z, w->S, &lu, err, errlen);
+        if (rc != RQ_OK) {
             rq_zlu_free(&lu);
-            return RQ_ERR_NOMEM;
-        }
-        if (le != RQ_LA_OK || !(lu.rcond > 1e-14)) {
-            char seats[256];
-            seat_list(p, occ, seats, sizeof seats);
-            snprintf(err, errlen,
-                     "the interface system I + H Z of configuration '%s' is singular at %.6g Hz (reciprocal "
-                     "condition %.3g) with passengers in %s",
-                     p->st->conf[conf].name, p->st->h[h].f_hz, lu.rcond, seats);
-            rq_zlu_free(&lu);
-            return RQ_ERR_NUMERIC;
+            if (rc == RQ_ERR_NUMERIC) with_passengers(p, occ, err, errlen);
+            return rc;
         }
         for (size_t j = 0; j + 1 < nc; j++) memcpy(w->Y + j * nP, G + p->colP[col0 + j] * nr, nP * sizeof *w->Y);
         memcpy(w->Y + (nc - 1) * nP, p->u0 + h * nP, nP * sizeof *w->Y);
-        le = rq_zlu_solve(&lu, nc, w->Y, nP);
+        rq_la_err le = rq_zlu_solve(&lu, nc, w->Y, nP);
         rq_zlu_free(&lu);
         if (le != RQ_LA_OK) return le == RQ_LA_NOMEM ? RQ_ERR_NOMEM : RQ_ERR_NUMERIC;
         /* sensors: y_S = H_SL f + H_SP (g - Z u) */

@@ -32,6 +32,15 @@ const char *rq_la_strerror(rq_la_err e);
 /* Element access for a column-major array with leading dimension ld. */
 #define RQ_IJ(a, ld, i, j) ((a)[(size_t)(i) + (size_t)(j) * (size_t)(ld)])
 
+/* The smallest reciprocal condition estimate (rq_zlu.rcond) of a coupled
+ * system that rideq solves: the interface system I + H Z (interface.c) and
+ * the monolithic check (couple.c).  Below it the a-priori relative error
+ * bound eps / rcond passes 2 % (eps = 2.2e-16): fewer than two significant
+ * digits would be left, so the system is reported as singular instead.  The
+ * same limit as a network's dynamic stiffness with its ports held
+ * (docs/networks.md, docs/robustness.md). */
+#define RQ_LA_RCOND_MIN 1e-14
+
 /* ---- LU factorisation (dgetrf/dgecon/dgetrs, zgetrf/zgecon/zgetrs) ----- */
 
 /* Holds the factors; owns a and piv.  rcond is LAPACK's estimate of the

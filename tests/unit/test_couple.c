@@ -1,7 +1,8 @@
 /*
  * test_couple.c — the coupled response: interface path (paper Eq. 5) against
- * the monolithic path on random plants with random devices and seats, and a
- * tuned-absorber closed form on a rigid-mass plant.
+ * the monolithic path on random plants with random devices and seats, a
+ * tuned-absorber closed form on a rigid-mass plant, and a coupled system on
+ * its own resonance, which every path refuses in the same words.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,6 +14,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "enumerate.h"
+#include "la.h"
 #include "mem.h"
 #include "net.h"
 #include "plant.h"
@@ -334,12 +337,116 @@ static void test_absorber_closed_form(void **state)
     rq_rt_study_free(st);
 }
 
+/* A port with a mass and nothing else: Z = -w^2 m; its rating output is the
+ * port's acceleration. */
+static rq_network *port_mass(double m)
+{
+    double M[1] = {m}, C[1] = {0}, K[1] = {0};
+    const char *node[1] = {"floor"}, *comp[1] = {"z"};
+    unsigned char port[1] = {1};
+    rq_net_outspec out = {"rate", RQ_Q_ACC, 0};
+    rq_net_spec sp = {"mass", 1, M, C, K, port, node, comp, NULL, 0, 1, &out};
+    rq_network *net = NULL;
+    assert_int_equal(rq_net_build(&sp, &net, NULL), RQ_OK);
+    return net;
+}
+
+/* Two undamped plant masses m_p on springs (K = k [2 -1; -1 2]), an empty
+ * seat of mass m_s on each: the coupled system has the modes of
+ * k [2 -1; -1 2] on (m_p + m_s) I, and the harmonic sits on the first,
+ * w^2 = k / (m_p + m_s), away from the plant's own.  Rounding leaves I + H Z
+ * (2 x 2) and the monolithic matrix nearly, not exactly, singular: only the
+ * conditioning test RQ_LA_RCOND_MIN refuses them.  The interface path, the
+ * monolithic check and the overall rating's fresh solve refuse it with one
+ * message, naming their own system. */
+static void test_resonant_refused(void **state)
+{
+    (void)state;
+    double mp = 100, ms = 20, k = 4e5;
+    rq_plant *p = rq_calloc(1, sizeof *p);
+    p->name = dup("springs");
+    p->form = RQ_PLANT_MCK;
+    p->n = 2;
+    p->M = rq_calloc(4, sizeof(double));
+    p->Cv = rq_calloc(4, sizeof(double));
+    p->K = rq_calloc(4, sizeof(double));
+    p->V = rq_calloc(4, sizeof(double));
+    p->m = p->p = 2;
+    p->in_name = rq_calloc(2, sizeof(char *));
+    p->out_name = rq_calloc(2, sizeof(char *));
+    p->out_order = rq_calloc(2, sizeof(int));
+    for (size_t i = 0; i < 2; i++) {
+        p->M[i + 2 * i] = mp;
+        p->K[i + 2 * i] = 2 * k;
+        p->V[i + 2 * i] = 1;
+        p->in_name[i] = dup(i ? "c1" : "c0");
+        p->out_name[i] = dup(i ? "c1" : "c0");
+    }
+    p->K[1] = p->K[2] = -k;
+    rq_rt_study *st = rq_calloc(1, sizeof *st);
+    st->name = dup("resonant");
+    st->plant = p;
+    st->nh = 1;
+    st->h = rq_calloc(1, sizeof *st->h);
+    st->h[0].f_hz = sqrt(k / (mp + ms)) / (2 * M_PI);
+    st->h[0].nf = 1;
+    st->h[0].in = rq_calloc(1, sizeof(size_t));
+    st->h[0].amp = rq_malloc(sizeof(rq_cplx));
+    st->h[0].amp[0] = 1000.0;
+    st->nseats = 2;
+    st->seat = rq_calloc(2, sizeof *st->seat);
+    for (size_t s = 0; s < 2; s++) {
+        rq_rt_seat *seat = &st->seat[s];
+        seat->name = dup(s ? "S2" : "S1");
+        attach(&seat->empty.at, port_mass(ms), &s, seat->name);
+        seat->empty.rate_out = rq_network_find_output(seat->empty.at.net, "rate");
+        seat->empty.rate_order = 2;
+        seat->floor_out[0] = seat->floor_out[1] = -1;
+    }
+    st->nconf = 1;
+    st->conf = rq_calloc(1, sizeof *st->conf);
+    st->conf[0].name = dup("baseline");
+    st->rating.posture = RQ_POSTURE_SEATED;
+    st->rating.location = RQ_LOC_SEAT;
+    st->rating.purpose = RQ_PURPOSE_COMFORT;
+    st->rating.exposure_s = 3600;
+
+    char e1[256], e2[256], e3[256];
+    rq_interface *ifc = NULL;
+    assert_int_equal(rq_interface_new(st, 1, &ifc, e1, sizeof e1), RQ_OK);
+    rq_cplx acc[6];
+    rq_eval_out o1 = {acc, 1, 0}, o2 = {acc, 1, 0};
+    unsigned char occ[2] = {0, 0};
+    double pi;
+    assert_int_equal(rq_eval_coupled(st, ifc, 0, occ, &o1, e1, sizeof e1), RQ_ERR_NUMERIC);
+    assert_int_equal(rq_eval_monolithic(st, 0, occ, &o2, e2, sizeof e2), RQ_ERR_NUMERIC);
+    assert_int_equal(rq_overall_direct(st, ifc, 0, occ, NULL, &pi, e3, sizeof e3), RQ_ERR_NUMERIC);
+    print_message("interface: %s\nmonolithic: %s\noverall: %s\n", e1, e2, e3);
+    /* refused by the test, not by an exact zero pivot */
+    assert_true(o1.rcond_min > 0 && !(o1.rcond_min > RQ_LA_RCOND_MIN));
+    assert_true(o2.rcond_min > 0 && !(o2.rcond_min > RQ_LA_RCOND_MIN));
+    char same[128];
+    snprintf(same, sizeof same, " of configuration 'baseline' is singular at %.6g Hz (reciprocal condition ",
+             st->h[0].f_hz);
+    const char *i1 = "the interface system I + H Z", *i2 = "the monolithic system";
+    assert_memory_equal(e1, i1, strlen(i1));
+    assert_memory_equal(e2, i2, strlen(i2));
+    assert_memory_equal(e1 + strlen(i1), same, strlen(same));
+    assert_memory_equal(e2 + strlen(i2), same, strlen(same));
+    /* the overall rating: the interface path's message, and who is seated */
+    assert_memory_equal(e3, e1, strlen(e1));
+    assert_string_equal(e3 + strlen(e1), " with passengers in (none)");
+    rq_interface_free(ifc);
+    rq_rt_study_free(st);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_coupled_vs_monolithic_mck),
         cmocka_unit_test(test_coupled_vs_monolithic_ss),
         cmocka_unit_test(test_absorber_closed_form),
+        cmocka_unit_test(test_resonant_refused),
     };
     return cmocka_run_group_tests_name("couple", tests, NULL, NULL);
 }
