@@ -1,0 +1,328 @@
+/*
+ * report_seats.c — the report's per-seat bar figures (paper Fig. 6):
+ * VDV_rel of every seat and configuration (plots/vdv-rel.svg), and per
+ * configuration VDV_rel and a_v against the baseline with the ISO 2631-1
+ * Annex C.2.3 comfort classes as a ruler (plots/comfort-CONF.svg).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "plot.h"
+#include "report_internal.h"
+
+/* ISO 2631-1 Annex C.2.3 comfort reactions and their a_v ranges (m/s^2). */
+static const struct {
+    double lo, hi;
+    const char *name;
+} comfort_class[6] = {{0, 0.315, "not uncomfortable"},  {0.315, 0.63, "a little uncomfortable"},
+                      {0.5, 1.0, "fairly uncomfortable"}, {0.8, 1.6, "uncomfortable"},
+                      {1.25, 2.5, "very uncomfortable"},  {2.0, INFINITY, "extremely uncomfortable"}};
+
+/* ---- Fig. 6: per-seat comparison --------------------------------------------- */
+
+/* Seat names under a category axis of n seats, rotated when they crowd. */
+static void seat_labels(rq_svg *w, const rq_rt_study *st, double x, double width, double y)
+{
+    double gw = width / (double)st->nseats, maxw = 0;
+    for (size_t s = 0; s < st->nseats; s++) {
+        double tw = rq_plot_text_width(st->seat[s].name, 11);
+        if (tw > maxw) maxw = tw;
+    }
+    int rot = maxw > gw - 4;
+    for (size_t s = 0; s < st->nseats; s++) {
+        double cx = x + gw * ((double)s + 0.5);
+        if (rot) rq_svg_label(w, cx + 4, y + 10, "end", 11, INK, -40, st->seat[s].crew ? "bold" : NULL, st->seat[s].name);
+        else rq_svg_label(w, cx, y + 16, "middle", 11, INK, 0, st->seat[s].crew ? "bold" : NULL, st->seat[s].name);
+    }
+}
+
+static double seat_label_room(const rq_rt_study *st, double width)
+{
+    double gw = width / (double)st->nseats, maxw = 0;
+    for (size_t s = 0; s < st->nseats; s++) {
+        double tw = rq_plot_text_width(st->seat[s].name, 11);
+        if (tw > maxw) maxw = tw;
+    }
+    return maxw > gw - 4 ? 0.7 * maxw + 18 : 24;
+}
+
+static void bar(rq_svg *w, const rq_plot_panel *p, double x, double bw, double v, const char *color,
+                const rq_rt_study *st, size_t c, size_t s, const char *comfort)
+{
+    double y0 = rq_plot_map(&p->sy, 0), y1 = rq_plot_map(&p->sy, v);
+    rq_svg_open(w, "rect");
+    rq_svg_attr(w, "class", "bar");
+    rq_svg_attr(w, "data-conf", st->conf[c].name);
+    rq_svg_attr(w, "data-seat", st->seat[s].name);
+    rq_svg_attr_val(w, "data-value", v);
+    rq_svg_attr_num(w, "x", x);
+    rq_svg_attr_num(w, "y", y1 < y0 ? y1 : y0);
+    rq_svg_attr_num(w, "width", bw);
+    rq_svg_attr_num(w, "height", fabs(y0 - y1));
+    rq_svg_attr(w, "fill", color);
+    char tt[320];
+    snprintf(tt, sizeof tt, "%s, %s: VDV_rel = %.4g%s%s", st->conf[c].name, st->seat[s].name, v,
+             comfort ? "; " : "", comfort ? comfort : "");
+    rq_page_tooltip(w, tt);
+    rq_svg_close(w);
+}
+
+static double max_vdv_rel(const rep *R, long only)
+{
+    double m = 1;
+    for (size_t c = 0; c < R->st->nconf; c++) {
+        if (c == R->st->baseline || (only >= 0 && c != (size_t)only)) continue;
+        for (size_t s = 0; s < R->st->nseats; s++)
+            if (R->r->conf[c].seat[s].vdv_rel > m) m = R->r->conf[c].seat[s].vdv_rel;
+    }
+    return m;
+}
+
+static void baseline_line(rq_svg *w, const rq_plot_panel *p)
+{
+    double y = rq_plot_map(&p->sy, 1);
+    rq_svg_line(w, p->x, y, p->x + p->w, y, INK, 1.2, "6 3");
+    rq_svg_label(w, p->x + p->w + 4, y - 2, "start", 10, INK, 0, NULL, "baseline");
+    rq_svg_label(w, p->x + p->w + 4, y + 10, "start", 10, INK, 0, NULL, "= 1");
+}
+
+rq_status rq_rep_fig_vdv_rel(rep *R)
+{
+    const rq_rt_study *st = R->st;
+    size_t nser = st->nconf - 1;
+    if (!nser || !st->nseats) return RQ_OK;
+    fig *f = rq_rep_fig_new(R, "vdv-rel", NULL, SEC_SEATS);
+    if (!f) return RQ_ERR_NOMEM;
+    snprintf(f->title, TITLE_LEN, "Relative vibration dose value per seat");
+    const double W = 760, PW = 610, PH = 250, TOP = 70;
+    double room = seat_label_room(st, PW);
+    const double H = TOP + PH + room + 40;
+    rq_svg w;
+    rq_rep_fig_writer(R, f, &w);
+    rq_plot_svg_begin(&w, W, H, f->title,
+                      "Bars: VDV_rel (VDV over the baseline's VDV at the same seat, paper Eq. 12) per seat and "
+                      "configuration.");
+    rq_rep_fig_title(&w, W, f->title);
+    rq_plot_legend_item li[16];
+    size_t nl = 0;
+    for (size_t c = 0; c < st->nconf && nl < 16; c++)
+        if (c != st->baseline) li[nl++] = (rq_plot_legend_item){st->conf[c].name, rq_plot_color(rq_rep_conf_style(st, c)), NULL, 0};
+    rq_plot_legend(&w, 86, 32, nl, li, 5, 126);
+    double y0, y1;
+    rq_plot_nice_range(0, max_vdv_rel(R, -1) * 1.08, 0, &y0, &y1);
+    rq_plot_panel p;
+    rq_plot_panel_init(&p, 86, TOP, PW, PH, 0, (double)st->nseats, 0, 0, y1, 0);
+    rq_plot_panel_begin(&w, &p, "vdv-rel", RQ_PLOT_BARE, NULL, RQ_PLOT_LABELS, "VDV_rel (-)");
+    double gw = PW / (double)st->nseats, bw = 0.8 * gw / (double)nser;
+    int labels = nser * st->nseats <= 40;
+    size_t j = 0;
+    for (size_t c = 0; c < st->nconf; c++) {
+        if (c == st->baseline) continue;
+        const char *col = rq_plot_color(rq_rep_conf_style(st, c));
+        for (size_t s = 0; s < st->nseats; s++) {
+            const rq_seat_result *sr = &R->r->conf[c].seat[s];
+            char cf[256];
+            rq_rep_comfort_join(sr, cf, sizeof cf);
+            double x = p.x + gw * ((double)s + 0.1) + bw * (double)j;
+            bar(&w, &p, x, bw, sr->vdv_rel, col, st, c, s, cf);
+            if (labels) {
+                char v[24];
+                snprintf(v, sizeof v, "%.2f", sr->vdv_rel);
+                double ty = rq_plot_map(&p.sy, sr->vdv_rel) - 4;
+                rq_svg_label(&w, x + bw / 2 + 3, ty, "start", 9, INK, -90, NULL, v);
+            }
+        }
+        j++;
+    }
+    for (size_t s = 1; s < st->nseats; s++) {
+        double x = p.x + gw * (double)s;
+        rq_svg_line(&w, x, p.y + p.h, x, p.y + p.h + 5, INK, 0, NULL);
+    }
+    baseline_line(&w, &p);
+    rq_svg_close(&w);
+    seat_labels(&w, st, p.x, p.w, p.y + p.h);
+    rq_svg_label(&w, p.x + p.w / 2, H - 10, "middle", 12, INK, 0, NULL, "seat (crew in bold)");
+    char cap[512];
+    snprintf(cap, sizeof cap,
+             "VDV_rel per seat for every configuration: the seat's vibration dose value (paper Eq. 11, exposure %.4g s) "
+             "over the baseline's (%s) at the same seat and occupancy (Eq. 12); below 1 is better. The paper's Fig. 6, "
+             "upper plots, all configurations together.",
+             st->rating.exposure_s, st->conf[st->baseline].name);
+    return rq_rep_fig_done(R, f, &w, cap);
+}
+
+/* The a_v axis range of the comfort figure: whole decades around the data. */
+static void av_range(const rep *R, size_t c, double *y0, double *y1)
+{
+    double lo = INFINITY, hi = 0;
+    for (size_t s = 0; s < R->st->nseats; s++) {
+        double a = R->r->conf[c].seat[s].a_v, b = R->r->conf[R->st->baseline].seat[s].a_v;
+        lo = fmin(lo, fmin(a > 0 ? a : INFINITY, b > 0 ? b : INFINITY));
+        hi = fmax(hi, fmax(a, b));
+    }
+    if (!(hi > 0)) lo = 0.1, hi = 1;
+    rq_plot_nice_range(lo / 1.2, hi * 1.2, 1, y0, y1);
+}
+
+/* The comfort classes of ISO 2631-1 C.2.3 as a ruler beside a log a_v panel:
+ * one bar per class over its range, neighbours side by side where the
+ * ranges overlap. */
+static void comfort_ruler(rq_svg *w, const rq_plot_panel *p, double x)
+{
+    rq_svg_open(w, "g");
+    rq_svg_attr(w, "class", "comfort-ruler");
+    double last = -1e9;
+    for (int i = 0; i < 6; i++) {
+        double lo = fmax(comfort_class[i].lo, p->sy.v0), hi = fmin(comfort_class[i].hi, p->sy.v1);
+        if (!(hi > lo)) continue;
+        double ya = rq_plot_map(&p->sy, lo), yb = rq_plot_map(&p->sy, hi);
+        double bx = x + (i % 2) * 7;
+        char col[8];
+        rq_plot_viridis((double)i / 5, col);
+        rq_svg_open(w, "rect");
+        rq_svg_attr(w, "data-class", comfort_class[i].name);
+        rq_svg_attr_num(w, "x", bx);
+        rq_svg_attr_num(w, "y", yb);
+        rq_svg_attr_num(w, "width", 5);
+        rq_svg_attr_num(w, "height", ya - yb);
+        rq_svg_attr(w, "fill", col);
+        rq_svg_close(w);
+        /* the label at the middle (in log) of the visible part of the range */
+        double ym = rq_plot_map(&p->sy, sqrt(lo * hi));
+        if (ya - yb >= 8 && fabs(ym - last) >= 12) {
+            char lab[48];
+            snprintf(lab, sizeof lab, "%d %s", i + 1, comfort_class[i].name);
+            rq_svg_label(w, x + 18, ym + 4, "start", 10, INK, 0, NULL, lab);
+            last = ym;
+        }
+        if (comfort_class[i].hi < p->sy.v1 && comfort_class[i].hi > p->sy.v0)
+            rq_svg_line(w, p->x, yb, p->x + p->w, yb, "#9a9a9a", 0.8, "2 3");
+    }
+    rq_svg_close(w);
+}
+
+rq_status rq_rep_fig_comfort(rep *R, size_t c)
+{
+    const rq_rt_study *st = R->st;
+    size_t b = st->baseline;
+    fig *f = rq_rep_fig_new(R, "comfort", st->conf[c].name, SEC_SEATS);
+    if (!f) return RQ_ERR_NOMEM;
+    snprintf(f->title, TITLE_LEN, "%s against %s: VDV_rel and comfort per seat", st->conf[c].name,
+             st->conf[b].name);
+    const double W = 760, PW = 500, TOP = 70, PH1 = 170, PH2 = 230;
+    double room = seat_label_room(st, PW);
+    double top2 = TOP + PH1 + room + 34;
+    const double H = top2 + PH2 + room + 56; /* with the two rows of classes */
+    rq_svg w;
+    rq_rep_fig_writer(R, f, &w);
+    rq_plot_svg_begin(&w, W, H, f->title,
+                      "Upper: VDV_rel per seat. Lower: a_v per seat before (baseline) and after, against the ISO "
+                      "2631-1 comfort classes.");
+    rq_rep_fig_title(&w, W, f->title);
+    const char *col = rq_plot_color(rq_rep_conf_style(st, c));
+    char lb[2][96];
+    snprintf(lb[0], sizeof lb[0], "%s (before)", st->conf[b].name);
+    snprintf(lb[1], sizeof lb[1], "%s (after)", st->conf[c].name);
+    rq_plot_legend_item li[2] = {{lb[0], INK, NULL, 2}, {lb[1], col, NULL, 1}};
+    rq_plot_legend(&w, 86, 32, 2, li, 2, 200);
+    /* upper: VDV_rel bars */
+    double y0, y1;
+    rq_plot_nice_range(0, max_vdv_rel(R, (long)c) * 1.12, 0, &y0, &y1);
+    rq_plot_panel p;
+    rq_plot_panel_init(&p, 86, TOP, PW, PH1, 0, (double)st->nseats, 0, 0, y1, 0);
+    rq_plot_panel_begin(&w, &p, "vdv-rel", RQ_PLOT_BARE, NULL, RQ_PLOT_LABELS, "VDV_rel (-)");
+    double gw = PW / (double)st->nseats;
+    for (size_t s = 0; s < st->nseats; s++) {
+        const rq_seat_result *sr = &R->r->conf[c].seat[s];
+        char cf[256], v[24];
+        rq_rep_comfort_join(sr, cf, sizeof cf);
+        double x = p.x + gw * ((double)s + 0.2);
+        bar(&w, &p, x, 0.6 * gw, sr->vdv_rel, col, st, c, s, cf);
+        snprintf(v, sizeof v, "%.2f", sr->vdv_rel);
+        rq_svg_label(&w, x + 0.3 * gw, rq_plot_map(&p.sy, sr->vdv_rel) - 4, "middle", 10, INK, 0, NULL, v);
+    }
+    baseline_line(&w, &p);
+    rq_svg_close(&w);
+    seat_labels(&w, st, p.x, p.w, p.y + p.h);
+    /* lower: a_v before and after with the comfort classes */
+    av_range(R, c, &y0, &y1);
+    rq_plot_panel q;
+    rq_plot_panel_init(&q, 86, top2, PW, PH2, 0, (double)st->nseats, 0, y0, y1, 1);
+    rq_plot_panel_begin(&w, &q, "a_v", RQ_PLOT_BARE, NULL, RQ_PLOT_LABELS, "a_v (m/s\xC2\xB2)");
+    rq_svg_label(&w, q.x, top2 - 8, "start", 12, INK, 0, "bold", "point vibration total value a_v, ISO 2631-1");
+    comfort_ruler(&w, &q, q.x + q.w + 10);
+    rq_plot_clip_begin(&w, &q);
+    for (size_t s = 0; s < st->nseats; s++) {
+        const rq_seat_result *s0 = &R->r->conf[b].seat[s], *s1 = &R->r->conf[c].seat[s];
+        double cx = q.x + gw * ((double)s + 0.5);
+        double ya = rq_plot_map(&q.sy, s0->a_v), yb = rq_plot_map(&q.sy, s1->a_v);
+        rq_svg_line(&w, cx, ya, cx, yb, MUTED, 1.2, NULL);
+        for (int k = 0; k < 2; k++) {
+            const rq_seat_result *sr = k ? s1 : s0;
+            size_t cc = k ? c : b;
+            char cf[256], tt[400];
+            rq_rep_comfort_join(sr, cf, sizeof cf);
+            rq_page_circle(&w, cx, k ? yb : ya, 5, k ? col : "#ffffff", k ? INK : INK, k ? 0.8 : 1.6);
+            rq_svg_attr(&w, "class", "a_v");
+            rq_svg_attr(&w, "data-conf", st->conf[cc].name);
+            rq_svg_attr(&w, "data-seat", st->seat[s].name);
+            rq_svg_attr_val(&w, "data-value", sr->a_v);
+            snprintf(tt, sizeof tt, "%s, %s: a_v = %.4g m/s\xC2\xB2 (%s)", st->conf[cc].name, st->seat[s].name,
+                     sr->a_v, cf);
+            rq_page_tooltip(&w, tt);
+            rq_svg_close(&w);
+        }
+    }
+    rq_svg_close(&w); /* clip */
+    rq_svg_close(&w); /* panel */
+    seat_labels(&w, st, q.x, q.w, q.y + q.h);
+    /* the comfort class of each seat before and after, by the numbers of
+     * the ruler (the paper's Fig. 6, lower plots) */
+    double ry = q.y + q.h + room + 8;
+    rq_svg_open(&w, "g");
+    rq_svg_attr(&w, "class", "comfort-classes");
+    for (int k = 0; k < 2; k++) {
+        double y = ry + 17 * k;
+        rq_svg_label(&w, q.x - 8, y + 10, "end", 10, INK, 0, NULL, k ? "class after" : "class before");
+        for (size_t s = 0; s < st->nseats; s++) {
+            const rq_seat_result *sr = &R->r->conf[k ? c : b].seat[s];
+            int lo = 6, hi = -1;
+            for (int i = 0; i < sr->ncomfort; i++)
+                for (int j = 0; j < 6; j++)
+                    if (!strcmp(sr->comfort[i], comfort_class[j].name)) {
+                        lo = j < lo ? j : lo;
+                        hi = j > hi ? j : hi;
+                    }
+            if (hi < 0) continue;
+            char cc[8], t[16], cf[256];
+            rq_plot_viridis((double)(lo + hi) / 10, cc);
+            double x = q.x + gw * ((double)s + 0.1);
+            rq_svg_open(&w, "rect");
+            rq_svg_attr(&w, "data-conf", st->conf[k ? c : b].name);
+            rq_svg_attr(&w, "data-seat", st->seat[s].name);
+            rq_svg_attr_num(&w, "x", x);
+            rq_svg_attr_num(&w, "y", y);
+            rq_svg_attr_num(&w, "width", 0.8 * gw);
+            rq_svg_attr_num(&w, "height", 14);
+            rq_svg_attr_num(&w, "rx", 3);
+            rq_svg_attr(&w, "fill", cc);
+            rq_rep_comfort_join(sr, cf, sizeof cf);
+            rq_page_tooltip(&w, cf);
+            rq_svg_close(&w);
+            if (lo == hi) snprintf(t, sizeof t, "%d", lo + 1);
+            else snprintf(t, sizeof t, "%d\xE2\x80\x93%d", lo + 1, hi + 1);
+            rq_svg_label(&w, x + 0.4 * gw, y + 11, "middle", 10, rq_plot_ink_on(cc), 0, "bold", t);
+        }
+    }
+    rq_svg_close(&w);
+    char cap[640];
+    snprintf(cap, sizeof cap,
+             "%s against the baseline %s, as the paper's Fig. 6: upper, VDV_rel per seat (Eq. 12; below 1 is better); "
+             "lower, a_v per seat before (open) and after (filled) on a log scale, with the ISO 2631-1 C.2.3 comfort "
+             "classes beside it (the ranges overlap, as in the standard), and the class of each seat before and "
+             "after by its number (2\xE2\x80\x93" "3: a_v lies where classes 2 and 3 overlap).",
+             st->conf[c].name, st->conf[b].name);
+    return rq_rep_fig_done(R, f, &w, cap);
+}
+
