@@ -303,6 +303,117 @@ static size_t find_peaks(size_t n, const double *y, size_t *idx, size_t max)
     return np;
 }
 
+/* The y range of panel a (axis) of seat s over every configuration: the
+ * largest magnitude and down to 1e-5 of it, rounded to decades. */
+static void frf_range(const rep *R, size_t s, int a, double *y0, double *y1)
+{
+    const rq_rt_study *st = R->st;
+    double ymax = 0, ymin = INFINITY;
+    for (size_t c = 0; c < st->nconf; c++)
+        for (size_t k = 0; k < R->frf.nf; k++) {
+            double v = frf_mag(R, c, s, a, k);
+            if (v > ymax) ymax = v;
+            if (v > 0 && v < ymin) ymin = v;
+        }
+    if (!(ymax > 0)) ymax = 1, ymin = 0.1;
+    if (ymin < ymax * 1e-5) ymin = ymax * 1e-5;
+    rq_plot_nice_range(ymin, ymax * 1.5, 1, y0, y1);
+}
+
+/* The plant's own modes as a rug along the top edge of panel p. */
+static void frf_mode_rug(rq_svg *w, const rep *R, const rq_plot_panel *p)
+{
+    rq_svg_open(w, "g");
+    rq_svg_attr(w, "class", "plant-modes");
+    for (size_t k = 0; k < R->nmodes; k++) {
+        if (R->mode_f[k] < p->sx.v0 || R->mode_f[k] > p->sx.v1) continue;
+        double mx = rq_plot_map(&p->sx, R->mode_f[k]);
+        rq_svg_open(w, "line");
+        rq_svg_attr_val(w, "data-f", R->mode_f[k]);
+        rq_svg_attr_num(w, "x1", mx);
+        rq_svg_attr_num(w, "y1", p->y);
+        rq_svg_attr_num(w, "x2", mx);
+        rq_svg_attr_num(w, "y2", p->y + 6);
+        rq_svg_attr(w, "stroke", "#8a8a8a");
+        rq_svg_attr(w, "stroke-width", "1.5");
+        char mt[96];
+        snprintf(mt, sizeof mt, "plant mode %.4g Hz, damping %.3g (baseline plant alone)", R->mode_f[k], R->mode_z[k]);
+        rq_page_tooltip(w, mt);
+        rq_svg_close(w);
+    }
+    rq_svg_close(w);
+}
+
+/* Configuration c's curve of seat s, axis a, in panel p, with its
+ * resonances and its value at the pattern's harmonic; buf gets the
+ * magnitudes. */
+static void frf_curve(rq_svg *w, const rep *R, const rq_plot_panel *p, size_t s, int a, size_t c, double *buf)
+{
+    const rq_rt_study *st = R->st;
+    const rq_report_frf *F = &R->frf;
+    size_t cs = rq_rep_conf_style(st, c);
+    for (size_t k = 0; k < F->nf; k++) buf[k] = frf_mag(R, c, s, a, k);
+    char tt[128];
+    snprintf(tt, sizeof tt, "%s: %s %s", st->conf[c].name, st->seat[s].name, axis_title[a]);
+    rq_plot_line(w, p, F->nf, F->f_hz, buf, rq_plot_color(cs), rq_plot_dash(cs), c == st->baseline ? 2 : 1.6,
+                 st->conf[c].name, tt);
+    size_t pk[MAX_PEAKS];
+    size_t npk = find_peaks(F->nf, buf, pk, MAX_PEAKS);
+    for (size_t q = 0; q < npk; q++) {
+        double x = rq_plot_map(&p->sx, F->f_hz[pk[q]]), y = rq_plot_map(&p->sy, buf[pk[q]]);
+        double tx[3] = {x - 4, x + 4, x}, ty[3] = {y - 10, y - 10, y - 3};
+        rq_svg_open(w, "polygon");
+        rq_svg_attr(w, "class", "resonance");
+        rq_svg_attr(w, "data-conf", st->conf[c].name);
+        rq_svg_attr_val(w, "data-f", F->f_hz[pk[q]]);
+        rq_svg_attr_points(w, "points", 3, tx, ty);
+        rq_svg_attr(w, "fill", rq_plot_color(cs));
+        snprintf(tt, sizeof tt, "%s: resonance near %.4g Hz, %.3g (m/s\xC2\xB2)/N", st->conf[c].name, F->f_hz[pk[q]],
+                 buf[pk[q]]);
+        rq_page_tooltip(w, tt);
+        rq_svg_close(w);
+    }
+    /* the value at the pattern's own harmonic, for checking against the run */
+    double fh = st->h[F->pattern].f_hz;
+    for (size_t k = 0; k < F->nf; k++) {
+        if (F->f_hz[k] != fh) continue;
+        rq_page_circle(w, rq_plot_map(&p->sx, fh), rq_plot_map(&p->sy, buf[k]), 3.2, "#ffffff", rq_plot_color(cs),
+                       1.5);
+        rq_svg_attr(w, "class", "at-harmonic");
+        rq_svg_attr(w, "data-conf", st->conf[c].name);
+        rq_svg_attr(w, "data-axis", a == 0 ? "x" : a == 1 ? "y" : "z");
+        rq_svg_attr_val(w, "data-f", fh);
+        rq_svg_attr_val(w, "data-value", buf[k]);
+        snprintf(tt, sizeof tt, "%s at %.4g Hz: %.4g (m/s\xC2\xB2)/N, %.4g m/s\xC2\xB2 under the study's loads",
+                 st->conf[c].name, fh, buf[k], buf[k] * F->load_norm);
+        rq_page_tooltip(w, tt);
+        rq_svg_close(w);
+    }
+}
+
+/* The caption of seat s's figure into cap. */
+static void frf_caption(const rep *R, size_t s, char *cap, size_t n)
+{
+    const rq_rt_study *st = R->st;
+    const rq_report_frf *F = &R->frf;
+    char forces[256];
+    size_t off = 0;
+    const rq_rt_harmonic *hp = &st->h[F->pattern];
+    forces[0] = '\0';
+    for (size_t i = 0; i < hp->nf && off < sizeof forces; i++)
+        off += (size_t)snprintf(forces + off, sizeof forces - off, "%s%s %.3g N", i ? ", " : "",
+                                st->plant->in_name[hp->in[i]], cabs(hp->amp[i]));
+    snprintf(cap, n,
+             "Seat %s (%s): magnitude of the rating-point acceleration per newton of load, in x, y and z, for every "
+             "configuration at the run's occupancy, coupled as in the run. The load is the %.4g Hz harmonic's "
+             "pattern (%s; |F| = %.4g N) applied at every frequency, so the value at that harmonic (open circle) "
+             "times |F| is the run's acceleration. Triangles: resonances of the coupled responses (peaks at least %dx "
+             "above their valleys); grey ticks along the top: the modes of the plant alone; dashed lines: the study's "
+             "harmonics.",
+             st->seat[s].name, st->seat[s].crew ? "crew" : "passenger", hp->f_hz, forces, F->load_norm,
+             PEAK_PROMINENCE);
+}
+
 rq_status rq_rep_fig_frf(rep *R, size_t s, double *buf)
 {
     const rq_rt_study *st = R->st;
@@ -330,17 +441,8 @@ rq_status rq_rep_fig_frf(rep *R, size_t s, double *buf)
     rq_svg_attr_val(&w, "data-load-norm", F->load_norm);
     rq_svg_attr_val(&w, "data-pattern-hz", st->h[F->pattern].f_hz);
     for (int a = 0; a < 3; a++) {
-        double ymax = 0, ymin = INFINITY;
-        for (size_t c = 0; c < st->nconf; c++)
-            for (size_t k = 0; k < F->nf; k++) {
-                double v = frf_mag(R, c, s, a, k);
-                if (v > ymax) ymax = v;
-                if (v > 0 && v < ymin) ymin = v;
-            }
-        if (!(ymax > 0)) ymax = 1, ymin = 0.1;
-        if (ymin < ymax * 1e-5) ymin = ymax * 1e-5;
         double y0, y1;
-        rq_plot_nice_range(ymin, ymax * 1.5, 1, &y0, &y1);
+        frf_range(R, s, a, &y0, &y1);
         rq_plot_panel p;
         double py = TOP + a * (PH + GAP);
         rq_plot_panel_init(&p, 86, py, 640, PH, F->f_hz[0], F->f_hz[F->nf - 1], 1, y0, y1, 1);
@@ -357,88 +459,14 @@ rq_status rq_rep_fig_frf(rep *R, size_t s, double *buf)
             snprintf(t, sizeof t, "%.4g Hz", st->h[h].f_hz);
             rq_plot_vmark(&w, &p, st->h[h].f_hz, MUTED, "5 3", a == 0 && h < 6 ? t : NULL);
         }
-        /* the plant's own modes as a rug along the top edge */
-        rq_svg_open(&w, "g");
-        rq_svg_attr(&w, "class", "plant-modes");
-        for (size_t k = 0; k < R->nmodes; k++) {
-            if (R->mode_f[k] < p.sx.v0 || R->mode_f[k] > p.sx.v1) continue;
-            double mx = rq_plot_map(&p.sx, R->mode_f[k]);
-            rq_svg_open(&w, "line");
-            rq_svg_attr_val(&w, "data-f", R->mode_f[k]);
-            rq_svg_attr_num(&w, "x1", mx);
-            rq_svg_attr_num(&w, "y1", p.y);
-            rq_svg_attr_num(&w, "x2", mx);
-            rq_svg_attr_num(&w, "y2", p.y + 6);
-            rq_svg_attr(&w, "stroke", "#8a8a8a");
-            rq_svg_attr(&w, "stroke-width", "1.5");
-            char mt[96];
-            snprintf(mt, sizeof mt, "plant mode %.4g Hz, damping %.3g (baseline plant alone)", R->mode_f[k],
-                     R->mode_z[k]);
-            rq_page_tooltip(&w, mt);
-            rq_svg_close(&w);
-        }
-        rq_svg_close(&w);
-        for (size_t c = 0; c < st->nconf; c++) {
-            size_t cs = rq_rep_conf_style(st, c);
-            for (size_t k = 0; k < F->nf; k++) buf[k] = frf_mag(R, c, s, a, k);
-            char tt[128];
-            snprintf(tt, sizeof tt, "%s: %s %s", st->conf[c].name, st->seat[s].name, axis_title[a]);
-            rq_plot_line(&w, &p, F->nf, F->f_hz, buf, rq_plot_color(cs), rq_plot_dash(cs), c == st->baseline ? 2 : 1.6,
-                         st->conf[c].name, tt);
-            size_t pk[MAX_PEAKS];
-            size_t npk = find_peaks(F->nf, buf, pk, MAX_PEAKS);
-            for (size_t q = 0; q < npk; q++) {
-                double x = rq_plot_map(&p.sx, F->f_hz[pk[q]]), y = rq_plot_map(&p.sy, buf[pk[q]]);
-                double tx[3] = {x - 4, x + 4, x}, ty[3] = {y - 10, y - 10, y - 3};
-                rq_svg_open(&w, "polygon");
-                rq_svg_attr(&w, "class", "resonance");
-                rq_svg_attr(&w, "data-conf", st->conf[c].name);
-                rq_svg_attr_val(&w, "data-f", F->f_hz[pk[q]]);
-                rq_svg_attr_points(&w, "points", 3, tx, ty);
-                rq_svg_attr(&w, "fill", rq_plot_color(cs));
-                snprintf(tt, sizeof tt, "%s: resonance near %.4g Hz, %.3g (m/s\xC2\xB2)/N", st->conf[c].name,
-                         F->f_hz[pk[q]], buf[pk[q]]);
-                rq_page_tooltip(&w, tt);
-                rq_svg_close(&w);
-            }
-            /* the value at the pattern's own harmonic, for checking against the run */
-            double fh = st->h[F->pattern].f_hz;
-            for (size_t k = 0; k < F->nf; k++) {
-                if (F->f_hz[k] != fh) continue;
-                rq_page_circle(&w, rq_plot_map(&p.sx, fh), rq_plot_map(&p.sy, buf[k]), 3.2, "#ffffff",
-                               rq_plot_color(cs), 1.5);
-                rq_svg_attr(&w, "class", "at-harmonic");
-                rq_svg_attr(&w, "data-conf", st->conf[c].name);
-                rq_svg_attr(&w, "data-axis", a == 0 ? "x" : a == 1 ? "y" : "z");
-                rq_svg_attr_val(&w, "data-f", fh);
-                rq_svg_attr_val(&w, "data-value", buf[k]);
-                snprintf(tt, sizeof tt, "%s at %.4g Hz: %.4g (m/s\xC2\xB2)/N, %.4g m/s\xC2\xB2 under the study's loads",
-                         st->conf[c].name, fh, buf[k], buf[k] * F->load_norm);
-                rq_page_tooltip(&w, tt);
-                rq_svg_close(&w);
-            }
-        }
+        frf_mode_rug(&w, R, &p);
+        for (size_t c = 0; c < st->nconf; c++) frf_curve(&w, R, &p, s, a, c, buf);
         rq_svg_close(&w); /* clip */
         rq_svg_close(&w); /* panel */
     }
     rq_svg_close(&w); /* g.frf */
-    char forces[256];
-    size_t off = 0;
-    const rq_rt_harmonic *hp = &st->h[F->pattern];
-    forces[0] = '\0';
-    for (size_t i = 0; i < hp->nf && off < sizeof forces; i++)
-        off += (size_t)snprintf(forces + off, sizeof forces - off, "%s%s %.3g N", i ? ", " : "",
-                                st->plant->in_name[hp->in[i]], cabs(hp->amp[i]));
     char cap[768];
-    snprintf(cap, sizeof cap,
-             "Seat %s (%s): magnitude of the rating-point acceleration per newton of load, in x, y and z, for every "
-             "configuration at the run's occupancy, coupled as in the run. The load is the %.4g Hz harmonic's "
-             "pattern (%s; |F| = %.4g N) applied at every frequency, so the value at that harmonic (open circle) "
-             "times |F| is the run's acceleration. Triangles: resonances of the coupled responses (peaks at least %dx "
-             "above their valleys); grey ticks along the top: the modes of the plant alone; dashed lines: the study's "
-             "harmonics.",
-             st->seat[s].name, st->seat[s].crew ? "crew" : "passenger", hp->f_hz, forces, F->load_norm,
-             PEAK_PROMINENCE);
+    frf_caption(R, s, cap, sizeof cap);
     return rq_rep_fig_done(R, f, &w, cap);
 }
 

@@ -265,7 +265,8 @@ static void modes_text(const rq_network *net, char *buf, size_t n)
     if (!nm) snprintf(buf, n, "none (ports held)");
 }
 
-static void html_model(rq_svg *w, rep *R)
+/* The model's first table: plant, harmonics, seats, rating. */
+static void html_model_table(rq_svg *w, const rep *R)
 {
     const rq_rt_study *st = R->st;
     const rq_results *r = R->r;
@@ -307,8 +308,14 @@ static void html_model(rq_svg *w, rep *R)
     rq_svg_close(w);
     rq_svg_close(w);
     rq_svg_close(w);
-    html_ports(w, R);
+}
 
+/* Every device of every configuration with its ports and tuning. */
+static void html_devices(rq_svg *w, const rep *R)
+{
+    const rq_rt_study *st = R->st;
+    const rq_plant *pl = st->plant;
+    size_t off;
     rq_page_text(w, "h3", NULL, "Devices and their tuning frequencies");
     rq_page_open(w, "table", NULL);
     rq_page_open(w, "thead", NULL);
@@ -348,7 +355,13 @@ static void html_model(rq_svg *w, rep *R)
     }
     rq_svg_close(w);
     rq_svg_close(w);
+}
 
+/* One row per distinct seat network and state, with the seats using it. */
+static void html_seat_nets(rq_svg *w, const rep *R)
+{
+    const rq_rt_study *st = R->st;
+    size_t off;
     rq_page_text(w, "h3", NULL, "Seat networks");
     rq_page_open(w, "table", NULL);
     rq_page_open(w, "thead", NULL);
@@ -389,7 +402,14 @@ static void html_model(rq_svg *w, rep *R)
         }
     rq_svg_close(w);
     rq_svg_close(w);
+}
 
+/* The plant's modes within a factor 1.25 of a harmonic, and its pole
+ * counts. */
+static void html_plant_modes(rq_svg *w, const rep *R)
+{
+    const rq_rt_study *st = R->st;
+    const rq_results *r = R->r;
     rq_page_text(w, "h3", NULL, "Plant modes near the evaluation frequencies");
     /* every mode within a factor 1.25 of a harmonic; those within 5 % (the
      * run's pole report, results.json) are flagged */
@@ -436,7 +456,10 @@ static void html_model(rq_svg *w, rep *R)
           "The plant has %zu unstable and %zu marginally stable poles (rigid-body and flight-mechanics modes are "
           "expected on a free airframe: reported, not refused).",
           r->nunstable, r->nmarginal);
+}
 
+static void html_warnings(rq_svg *w, const rep *R)
+{
     rq_page_text(w, "h3", NULL, "Warnings");
     if (R->nwarn) {
         rq_page_open(w, "ul", "warn");
@@ -446,6 +469,16 @@ static void html_model(rq_svg *w, rep *R)
     } else {
         rq_page_text(w, "p", "note", "None.");
     }
+}
+
+static void html_model(rq_svg *w, rep *R)
+{
+    html_model_table(w, R);
+    html_ports(w, R);
+    html_devices(w, R);
+    html_seat_nets(w, R);
+    html_plant_modes(w, R);
+    html_warnings(w, R);
     rq_svg_close(w);
 }
 
