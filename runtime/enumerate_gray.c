@@ -147,6 +147,17 @@ static void leaf(walker *k, const state *S, unsigned long long mask, size_t np)
     }
 }
 
+/* The state of the child at depth d + 1 (k->occ set) from scratch into
+ * next: 0, or -1 with the failure recorded. */
+static int fresh_child(walker *k, size_t d, const state *next)
+{
+    char err[512] = "";
+    rq_status rc = rq_enum_fresh(k->p, k->conf, k->occ, k->p->cstart[d + 1], k->w, next, err, sizeof err);
+    if (rc == RQ_OK) return 0;
+    walk_fail(k, rc, err);
+    return -1;
+}
+
 /* Depth-first walk below a node at depth d with state S; leaves in Gray
  * order (children: bit = parity first, then its complement). */
 static void dfs(walker *k, size_t d, const state *S, int parity, unsigned long long mask, size_t np)
@@ -167,12 +178,7 @@ static void dfs(walker *k, size_t d, const state *S, int parity, unsigned long l
                 k->stopped = 1;
                 break;
             }
-            char err[512] = "";
-            rq_status rc = rq_enum_fresh(p, k->conf, k->occ, p->cstart[d + 1], k->w, next, err, sizeof err);
-            if (rc != RQ_OK) {
-                walk_fail(k, rc, err);
-                break;
-            }
+            if (fresh_child(k, d, next) != 0) break;
             C = *next;
         } else if (!bit || p->ks[d] == 0) {
             C = *S;
@@ -183,12 +189,7 @@ static void dfs(walker *k, size_t d, const state *S, int parity, unsigned long l
         } else {
             if (rq_enum_update(p, S, d, +1, p->cstart[d + 1], next, k->w) != 0) {
                 k->w->fallbacks++;
-                char err[512] = "";
-                rq_status rc = rq_enum_fresh(p, k->conf, k->occ, p->cstart[d + 1], k->w, next, err, sizeof err);
-                if (rc != RQ_OK) {
-                    walk_fail(k, rc, err);
-                    break;
-                }
+                if (fresh_child(k, d, next) != 0) break;
             }
             C = *next;
         }

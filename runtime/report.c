@@ -35,6 +35,7 @@
 #include "la_hess.h"
 #include "mem.h"
 #include "plant.h"
+#include "plot.h"
 #include "report_internal.h"
 
 void rq_report_options_init(rq_report_options *o) { memset(o, 0, sizeof *o); }
@@ -157,11 +158,11 @@ rq_status rq_rep_fig_done(rep *R, fig *f, rq_svg *w, const char *caption)
     return rq_figs_done(&R->figs, f, w, caption, R->err, R->errlen);
 }
 
-void rq_rep_fig_writer(const rep *R, const fig *f, rq_svg *w) { rq_figs_writer(&R->figs, f, w); }
-
-void rq_rep_fig_title(rq_svg *w, double width, const char *title)
+void rq_rep_fig_begin(const rep *R, const fig *f, rq_svg *w, double width, double height, const char *desc)
 {
-    rq_svg_label(w, width / 2, 22, "middle", 15, INK, 0, "bold", title);
+    rq_figs_writer(&R->figs, f, w);
+    rq_plot_svg_begin(w, width, height, f->title, desc);
+    rq_svg_label(w, width / 2, 22, "middle", 15, INK, 0, "bold", f->title);
 }
 
 rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const char *dir, char *err, size_t errlen)

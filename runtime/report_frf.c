@@ -204,12 +204,10 @@ rq_status rq_rep_fig_weighting(rep *R)
     if (ymin < ymax * 1e-4) ymin = ymax * 1e-4;
     double y0 = pow(10, floor(log10(ymin))), y1 = ymax < 2 ? 2 : pow(10, ceil(log10(ymax)));
     rq_svg w;
-    rq_rep_fig_writer(R, f, &w);
     const double W = 760, H = 440;
-    rq_plot_svg_begin(&w, W, H, f->title,
-                      "Weighting factor |W(f)| of the ISO 2631-1 weightings this study rates with, log-log, "
-                      "with the study's harmonics marked.");
-    rq_rep_fig_title(&w, W, f->title);
+    rq_rep_fig_begin(R, f, &w, W, H,
+                     "Weighting factor |W(f)| of the ISO 2631-1 weightings this study rates with, log-log, "
+                     "with the study's harmonics marked.");
     rq_plot_legend_item li[3];
     char lab[3][64];
     for (size_t j = 0; j < nu; j++) {
@@ -422,13 +420,11 @@ rq_status rq_rep_fig_frf(rep *R, size_t s, double *buf)
     if (!f) return RQ_ERR_NOMEM;
     snprintf(f->title, TITLE_LEN, "Seat %s: acceleration per unit load", st->seat[s].name);
     rq_svg w;
-    rq_rep_fig_writer(R, f, &w);
     const double W = 760, PH = 130, GAP = 26, TOP = 74;
     const double H = TOP + 3 * PH + 2 * GAP + 46;
-    rq_plot_svg_begin(&w, W, H, f->title,
-                      "Magnitude of the rating-point acceleration per newton of the load pattern, x, y and z, for "
-                      "every configuration, log-log; harmonics and resonances marked.");
-    rq_rep_fig_title(&w, W, f->title);
+    rq_rep_fig_begin(R, f, &w, W, H,
+                     "Magnitude of the rating-point acceleration per newton of the load pattern, x, y and z, for "
+                     "every configuration, log-log; harmonics and resonances marked.");
     rq_plot_legend_item li[16];
     size_t nl = st->nconf < 16 ? st->nconf : 16;
     for (size_t c = 0; c < nl; c++)

@@ -81,10 +81,9 @@ void rq_rep_comfort_join(const rq_seat_result *sr, char *buf, size_t n);
 fig *rq_rep_fig_new(rep *R, const char *stem, const char *part, int section);
 /* Close f's drawing w with its caption (copied). */
 rq_status rq_rep_fig_done(rep *R, fig *f, rq_svg *w, const char *caption);
-/* The drawing of f in w (its own id prefix). */
-void rq_rep_fig_writer(const rep *R, const fig *f, rq_svg *w);
-/* The figure's title line across width. */
-void rq_rep_fig_title(rq_svg *w, double width, const char *title);
+/* Start the drawing of f in w (its own id prefix): a width x height
+ * document described by desc, with f's title across the top. */
+void rq_rep_fig_begin(const rep *R, const fig *f, rq_svg *w, double width, double height, const char *desc);
 
 /* ---- the figure families ------------------------------------------------------ */
 

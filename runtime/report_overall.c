@@ -126,11 +126,9 @@ rq_status rq_rep_fig_overall(rep *R)
     if (y0 < 0 && lo >= 0) y0 = 0;
     const double W = 760, H = 450;
     rq_svg w;
-    rq_rep_fig_writer(R, f, &w);
-    rq_plot_svg_begin(&w, W, H, f->title,
-                      "PI min and max (paper Eq. 16) over the seating distributions against the number of "
-                      "passengers, one line pair per configuration, the spread shaded.");
-    rq_rep_fig_title(&w, W, f->title);
+    rq_rep_fig_begin(R, f, &w, W, H,
+                     "PI min and max (paper Eq. 16) over the seating distributions against the number of "
+                     "passengers, one line pair per configuration, the spread shaded.");
     rq_plot_legend_item li[18];
     size_t nl = 0;
     for (size_t k = 0; k < nov && nl < 16; k++) {

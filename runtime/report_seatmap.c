@@ -260,11 +260,9 @@ static rq_status fig_seatmap(rep *R, const cabin *cb, size_t k)
     double rows0 = TOP + KEYH + listh + 30;
     double H = rows0 + CH * (double)(R->nps - 1) + 24;
     rq_svg w;
-    rq_rep_fig_writer(R, f, &w);
-    rq_plot_svg_begin(&w, W, H, f->title,
-                      "Cabin seat maps of the most and least comfortable seating distributions for each number of "
-                      "passengers, each occupied seat coloured by its a_v.");
-    rq_rep_fig_title(&w, W, f->title);
+    rq_rep_fig_begin(R, f, &w, W, H,
+                     "Cabin seat maps of the most and least comfortable seating distributions for each number of "
+                     "passengers, each occupied seat coloured by its a_v.");
     rq_svg_label(&w, X0, TOP + 14, "start", 11, INK, 0, "bold", "seats (thick outline: crew, always seated)");
     rq_svg_open(&w, "g");
     rq_svg_attr(&w, "class", "key");

@@ -99,11 +99,9 @@ rq_status rq_rep_fig_vdv_rel(rep *R)
     double room = seat_label_room(st, PW);
     const double H = TOP + PH + room + 40;
     rq_svg w;
-    rq_rep_fig_writer(R, f, &w);
-    rq_plot_svg_begin(&w, W, H, f->title,
-                      "Bars: VDV_rel (VDV over the baseline's VDV at the same seat, paper Eq. 12) per seat and "
-                      "configuration.");
-    rq_rep_fig_title(&w, W, f->title);
+    rq_rep_fig_begin(R, f, &w, W, H,
+                     "Bars: VDV_rel (VDV over the baseline's VDV at the same seat, paper Eq. 12) per seat and "
+                     "configuration.");
     rq_plot_legend_item li[16];
     size_t nl = 0;
     for (size_t c = 0; c < st->nconf && nl < 16; c++)
@@ -215,11 +213,9 @@ rq_status rq_rep_fig_comfort(rep *R, size_t c)
     double top2 = TOP + PH1 + room + 34;
     const double H = top2 + PH2 + room + 56; /* with the two rows of classes */
     rq_svg w;
-    rq_rep_fig_writer(R, f, &w);
-    rq_plot_svg_begin(&w, W, H, f->title,
-                      "Upper: VDV_rel per seat. Lower: a_v per seat before (baseline) and after, against the ISO "
-                      "2631-1 comfort classes.");
-    rq_rep_fig_title(&w, W, f->title);
+    rq_rep_fig_begin(R, f, &w, W, H,
+                     "Upper: VDV_rel per seat. Lower: a_v per seat before (baseline) and after, against the ISO "
+                     "2631-1 comfort classes.");
     const char *col = rq_plot_color(rq_rep_conf_style(st, c));
     char lb[2][96];
     snprintf(lb[0], sizeof lb[0], "%s (before)", st->conf[b].name);
