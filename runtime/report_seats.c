@@ -200,6 +200,120 @@ static void comfort_ruler(rq_svg *w, const rq_plot_panel *p, double x)
     rq_svg_close(w);
 }
 
+/* The upper panel of comfort-CONF: VDV_rel bars of configuration c. */
+static void comfort_upper(rq_svg *w, const rep *R, size_t c, double top, double pw, double ph)
+{
+    const rq_rt_study *st = R->st;
+    const char *col = rq_plot_color(rq_rep_conf_style(st, c));
+    double y0, y1;
+    rq_plot_nice_range(0, max_vdv_rel(R, (long)c) * 1.12, 0, &y0, &y1);
+    rq_plot_panel p;
+    rq_plot_panel_init(&p, 86, top, pw, ph, 0, (double)st->nseats, 0, 0, y1, 0);
+    rq_plot_panel_begin(w, &p, "vdv-rel", RQ_PLOT_BARE, NULL, RQ_PLOT_LABELS, "VDV_rel (-)");
+    double gw = pw / (double)st->nseats;
+    for (size_t s = 0; s < st->nseats; s++) {
+        const rq_seat_result *sr = &R->r->conf[c].seat[s];
+        char cf[256], v[24];
+        rq_rep_comfort_join(sr, cf, sizeof cf);
+        double x = p.x + gw * ((double)s + 0.2);
+        bar(w, &p, x, 0.6 * gw, sr->vdv_rel, col, st, c, s, cf);
+        snprintf(v, sizeof v, "%.2f", sr->vdv_rel);
+        rq_svg_label(w, x + 0.3 * gw, rq_plot_map(&p.sy, sr->vdv_rel) - 4, "middle", 10, INK, 0, NULL, v);
+    }
+    baseline_line(w, &p);
+    rq_svg_close(w);
+    seat_labels(w, st, p.x, p.w, p.y + p.h);
+}
+
+/* The lower panel of comfort-CONF: a_v of every seat, baseline (open) and
+ * configuration c (filled), on a log scale beside the comfort ruler; q gets
+ * the panel. */
+static void comfort_lower(rq_svg *w, const rep *R, size_t c, double top2, double pw, double ph2, rq_plot_panel *qp)
+{
+    const rq_rt_study *st = R->st;
+    size_t b = st->baseline;
+    const char *col = rq_plot_color(rq_rep_conf_style(st, c));
+    double y0, y1, gw = pw / (double)st->nseats;
+    av_range(R, c, &y0, &y1);
+    rq_plot_panel q;
+    rq_plot_panel_init(&q, 86, top2, pw, ph2, 0, (double)st->nseats, 0, y0, y1, 1);
+    rq_plot_panel_begin(w, &q, "a_v", RQ_PLOT_BARE, NULL, RQ_PLOT_LABELS, "a_v (m/s\xC2\xB2)");
+    rq_svg_label(w, q.x, top2 - 8, "start", 12, INK, 0, "bold", "point vibration total value a_v, ISO 2631-1");
+    comfort_ruler(w, &q, q.x + q.w + 10);
+    rq_plot_clip_begin(w, &q);
+    for (size_t s = 0; s < st->nseats; s++) {
+        const rq_seat_result *s0 = &R->r->conf[b].seat[s], *s1 = &R->r->conf[c].seat[s];
+        double cx = q.x + gw * ((double)s + 0.5);
+        double ya = rq_plot_map(&q.sy, s0->a_v), yb = rq_plot_map(&q.sy, s1->a_v);
+        rq_svg_line(w, cx, ya, cx, yb, MUTED, 1.2, NULL);
+        for (int k = 0; k < 2; k++) {
+            const rq_seat_result *sr = k ? s1 : s0;
+            size_t cc = k ? c : b;
+            char cf[256], tt[400];
+            rq_rep_comfort_join(sr, cf, sizeof cf);
+            rq_page_circle(w, cx, k ? yb : ya, 5, k ? col : "#ffffff", k ? INK : INK, k ? 0.8 : 1.6);
+            rq_svg_attr(w, "class", "a_v");
+            rq_svg_attr(w, "data-conf", st->conf[cc].name);
+            rq_svg_attr(w, "data-seat", st->seat[s].name);
+            rq_svg_attr_val(w, "data-value", sr->a_v);
+            snprintf(tt, sizeof tt, "%s, %s: a_v = %.4g m/s\xC2\xB2 (%s)", st->conf[cc].name, st->seat[s].name,
+                     sr->a_v, cf);
+            rq_page_tooltip(w, tt);
+            rq_svg_close(w);
+        }
+    }
+    rq_svg_close(w); /* clip */
+    rq_svg_close(w); /* panel */
+    seat_labels(w, st, q.x, q.w, q.y + q.h);
+    *qp = q;
+}
+
+/* The comfort class of each seat before and after, by the numbers of the
+ * ruler (the paper's Fig. 6, lower plots), in a row of chips below q. */
+static void comfort_classes(rq_svg *w, const rep *R, size_t c, const rq_plot_panel *q, double room)
+{
+    const rq_rt_study *st = R->st;
+    size_t b = st->baseline;
+    double gw = q->w / (double)st->nseats;
+    double ry = q->y + q->h + room + 8;
+    rq_svg_open(w, "g");
+    rq_svg_attr(w, "class", "comfort-classes");
+    for (int k = 0; k < 2; k++) {
+        double y = ry + 17 * k;
+        rq_svg_label(w, q->x - 8, y + 10, "end", 10, INK, 0, NULL, k ? "class after" : "class before");
+        for (size_t s = 0; s < st->nseats; s++) {
+            const rq_seat_result *sr = &R->r->conf[k ? c : b].seat[s];
+            int lo = 6, hi = -1;
+            for (int i = 0; i < sr->ncomfort; i++)
+                for (int j = 0; j < 6; j++)
+                    if (!strcmp(sr->comfort[i], comfort_class[j].name)) {
+                        lo = j < lo ? j : lo;
+                        hi = j > hi ? j : hi;
+                    }
+            if (hi < 0) continue;
+            char cc[8], t[16], cf[256];
+            rq_plot_viridis((double)(lo + hi) / 10, cc);
+            double x = q->x + gw * ((double)s + 0.1);
+            rq_svg_open(w, "rect");
+            rq_svg_attr(w, "data-conf", st->conf[k ? c : b].name);
+            rq_svg_attr(w, "data-seat", st->seat[s].name);
+            rq_svg_attr_num(w, "x", x);
+            rq_svg_attr_num(w, "y", y);
+            rq_svg_attr_num(w, "width", 0.8 * gw);
+            rq_svg_attr_num(w, "height", 14);
+            rq_svg_attr_num(w, "rx", 3);
+            rq_svg_attr(w, "fill", cc);
+            rq_rep_comfort_join(sr, cf, sizeof cf);
+            rq_page_tooltip(w, cf);
+            rq_svg_close(w);
+            if (lo == hi) snprintf(t, sizeof t, "%d", lo + 1);
+            else snprintf(t, sizeof t, "%d\xE2\x80\x93%d", lo + 1, hi + 1);
+            rq_svg_label(w, x + 0.4 * gw, y + 11, "middle", 10, rq_plot_ink_on(cc), 0, "bold", t);
+        }
+    }
+    rq_svg_close(w);
+}
+
 rq_status rq_rep_fig_comfort(rep *R, size_t c)
 {
     const rq_rt_study *st = R->st;
@@ -222,96 +336,10 @@ rq_status rq_rep_fig_comfort(rep *R, size_t c)
     snprintf(lb[1], sizeof lb[1], "%s (after)", st->conf[c].name);
     rq_plot_legend_item li[2] = {{lb[0], INK, NULL, 2}, {lb[1], col, NULL, 1}};
     rq_plot_legend(&w, 86, 32, 2, li, 2, 200);
-    /* upper: VDV_rel bars */
-    double y0, y1;
-    rq_plot_nice_range(0, max_vdv_rel(R, (long)c) * 1.12, 0, &y0, &y1);
-    rq_plot_panel p;
-    rq_plot_panel_init(&p, 86, TOP, PW, PH1, 0, (double)st->nseats, 0, 0, y1, 0);
-    rq_plot_panel_begin(&w, &p, "vdv-rel", RQ_PLOT_BARE, NULL, RQ_PLOT_LABELS, "VDV_rel (-)");
-    double gw = PW / (double)st->nseats;
-    for (size_t s = 0; s < st->nseats; s++) {
-        const rq_seat_result *sr = &R->r->conf[c].seat[s];
-        char cf[256], v[24];
-        rq_rep_comfort_join(sr, cf, sizeof cf);
-        double x = p.x + gw * ((double)s + 0.2);
-        bar(&w, &p, x, 0.6 * gw, sr->vdv_rel, col, st, c, s, cf);
-        snprintf(v, sizeof v, "%.2f", sr->vdv_rel);
-        rq_svg_label(&w, x + 0.3 * gw, rq_plot_map(&p.sy, sr->vdv_rel) - 4, "middle", 10, INK, 0, NULL, v);
-    }
-    baseline_line(&w, &p);
-    rq_svg_close(&w);
-    seat_labels(&w, st, p.x, p.w, p.y + p.h);
-    /* lower: a_v before and after with the comfort classes */
-    av_range(R, c, &y0, &y1);
+    comfort_upper(&w, R, c, TOP, PW, PH1);
     rq_plot_panel q;
-    rq_plot_panel_init(&q, 86, top2, PW, PH2, 0, (double)st->nseats, 0, y0, y1, 1);
-    rq_plot_panel_begin(&w, &q, "a_v", RQ_PLOT_BARE, NULL, RQ_PLOT_LABELS, "a_v (m/s\xC2\xB2)");
-    rq_svg_label(&w, q.x, top2 - 8, "start", 12, INK, 0, "bold", "point vibration total value a_v, ISO 2631-1");
-    comfort_ruler(&w, &q, q.x + q.w + 10);
-    rq_plot_clip_begin(&w, &q);
-    for (size_t s = 0; s < st->nseats; s++) {
-        const rq_seat_result *s0 = &R->r->conf[b].seat[s], *s1 = &R->r->conf[c].seat[s];
-        double cx = q.x + gw * ((double)s + 0.5);
-        double ya = rq_plot_map(&q.sy, s0->a_v), yb = rq_plot_map(&q.sy, s1->a_v);
-        rq_svg_line(&w, cx, ya, cx, yb, MUTED, 1.2, NULL);
-        for (int k = 0; k < 2; k++) {
-            const rq_seat_result *sr = k ? s1 : s0;
-            size_t cc = k ? c : b;
-            char cf[256], tt[400];
-            rq_rep_comfort_join(sr, cf, sizeof cf);
-            rq_page_circle(&w, cx, k ? yb : ya, 5, k ? col : "#ffffff", k ? INK : INK, k ? 0.8 : 1.6);
-            rq_svg_attr(&w, "class", "a_v");
-            rq_svg_attr(&w, "data-conf", st->conf[cc].name);
-            rq_svg_attr(&w, "data-seat", st->seat[s].name);
-            rq_svg_attr_val(&w, "data-value", sr->a_v);
-            snprintf(tt, sizeof tt, "%s, %s: a_v = %.4g m/s\xC2\xB2 (%s)", st->conf[cc].name, st->seat[s].name,
-                     sr->a_v, cf);
-            rq_page_tooltip(&w, tt);
-            rq_svg_close(&w);
-        }
-    }
-    rq_svg_close(&w); /* clip */
-    rq_svg_close(&w); /* panel */
-    seat_labels(&w, st, q.x, q.w, q.y + q.h);
-    /* the comfort class of each seat before and after, by the numbers of
-     * the ruler (the paper's Fig. 6, lower plots) */
-    double ry = q.y + q.h + room + 8;
-    rq_svg_open(&w, "g");
-    rq_svg_attr(&w, "class", "comfort-classes");
-    for (int k = 0; k < 2; k++) {
-        double y = ry + 17 * k;
-        rq_svg_label(&w, q.x - 8, y + 10, "end", 10, INK, 0, NULL, k ? "class after" : "class before");
-        for (size_t s = 0; s < st->nseats; s++) {
-            const rq_seat_result *sr = &R->r->conf[k ? c : b].seat[s];
-            int lo = 6, hi = -1;
-            for (int i = 0; i < sr->ncomfort; i++)
-                for (int j = 0; j < 6; j++)
-                    if (!strcmp(sr->comfort[i], comfort_class[j].name)) {
-                        lo = j < lo ? j : lo;
-                        hi = j > hi ? j : hi;
-                    }
-            if (hi < 0) continue;
-            char cc[8], t[16], cf[256];
-            rq_plot_viridis((double)(lo + hi) / 10, cc);
-            double x = q.x + gw * ((double)s + 0.1);
-            rq_svg_open(&w, "rect");
-            rq_svg_attr(&w, "data-conf", st->conf[k ? c : b].name);
-            rq_svg_attr(&w, "data-seat", st->seat[s].name);
-            rq_svg_attr_num(&w, "x", x);
-            rq_svg_attr_num(&w, "y", y);
-            rq_svg_attr_num(&w, "width", 0.8 * gw);
-            rq_svg_attr_num(&w, "height", 14);
-            rq_svg_attr_num(&w, "rx", 3);
-            rq_svg_attr(&w, "fill", cc);
-            rq_rep_comfort_join(sr, cf, sizeof cf);
-            rq_page_tooltip(&w, cf);
-            rq_svg_close(&w);
-            if (lo == hi) snprintf(t, sizeof t, "%d", lo + 1);
-            else snprintf(t, sizeof t, "%d\xE2\x80\x93%d", lo + 1, hi + 1);
-            rq_svg_label(&w, x + 0.4 * gw, y + 11, "middle", 10, rq_plot_ink_on(cc), 0, "bold", t);
-        }
-    }
-    rq_svg_close(&w);
+    comfort_lower(&w, R, c, top2, PW, PH2, &q);
+    comfort_classes(&w, R, c, &q, room);
     char cap[640];
     snprintf(cap, sizeof cap,
              "%s against the baseline %s, as the paper's Fig. 6: upper, VDV_rel per seat (Eq. 12; below 1 is better); "
