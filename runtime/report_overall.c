@@ -102,14 +102,10 @@ void rq_rep_dists_free(rep *R)
  * the model summary.  Poles that cannot be computed are a warning. */
 /* ---- Fig. 7: PI min and max against the number of passengers -------------------- */
 
-rq_status rq_rep_fig_overall(rep *R)
+/* The PI range of the figure: every row's min and max but those with
+ * nobody aboard, padded and rounded. */
+static void overall_range(const rep *R, size_t nov, size_t nps, double *y0, double *y1)
 {
-    const rq_rt_study *st = R->st;
-    size_t nov = rq_overall_config_count(R->ov), nps = rq_overall_passenger_count(R->ov);
-    if (!nov) return RQ_OK;
-    fig *f = rq_rep_fig_new(R, "overall", NULL, SEC_OVERALL);
-    if (!f) return RQ_ERR_NOMEM;
-    snprintf(f->title, TITLE_LEN, "Performance index against the number of passengers");
     double lo = INFINITY, hi = 0;
     for (size_t k = 0; k < nov; k++)
         for (size_t np = 0; np <= nps; np++) {
@@ -121,9 +117,84 @@ rq_status rq_rep_fig_overall(rep *R)
         }
     if (!(hi >= lo)) lo = 0, hi = 1;
     double pad = (hi - lo) * 0.06 + 1e-12 * hi;
+    rq_plot_nice_range(lo - pad, hi + pad, 0, y0, y1);
+    if (*y0 < 0 && lo >= 0) *y0 = 0;
+}
+
+/* Configuration k of the overall rating in panel p: its spread shaded,
+ * its PI min and max lines and their points; xs and ys hold 2 nps + 3
+ * values. */
+static void overall_conf(rq_svg *w, const rep *R, const rq_plot_panel *p, size_t k, size_t nps, double *xs,
+                         double *ys)
+{
+    const rq_rt_study *st = R->st;
+    size_t c = rq_overall_config(R->ov, k), cs = rq_rep_conf_style(st, c);
+    const char *col = rq_plot_color(cs);
+    size_t n = 0;
+    size_t first = rq_overall_crew_count(R->ov) ? 0 : 1;
+    for (size_t np = first; np <= nps; np++) {
+        rq_overall_row row;
+        rq_overall_get_row(R->ov, k, np, &row);
+        xs[n] = rq_plot_map(&p->sx, (double)np);
+        ys[n++] = rq_plot_map(&p->sy, row.pi_max);
+    }
+    for (size_t np = nps + 1; np-- > first;) {
+        rq_overall_row row;
+        rq_overall_get_row(R->ov, k, np, &row);
+        xs[n] = rq_plot_map(&p->sx, (double)np);
+        ys[n++] = rq_plot_map(&p->sy, row.pi_min);
+    }
+    rq_svg_open(w, "polygon");
+    rq_svg_attr(w, "class", "spread");
+    rq_svg_attr(w, "data-conf", st->conf[c].name);
+    rq_svg_attr_points(w, "points", n, xs, ys);
+    rq_svg_attr(w, "fill", col);
+    rq_svg_attr(w, "fill-opacity", "0.14");
+    rq_svg_close(w);
+    for (int kind = 0; kind < 2; kind++) {
+        size_t m = 0;
+        for (size_t np = first; np <= nps; np++) {
+            rq_overall_row row;
+            rq_overall_get_row(R->ov, k, np, &row);
+            xs[m] = (double)np;
+            ys[m++] = kind ? row.pi_max : row.pi_min;
+        }
+        char tt[96];
+        snprintf(tt, sizeof tt, "%s: PI %s", st->conf[c].name, kind ? "max" : "min");
+        rq_plot_line(w, p, m, xs, ys, col, kind ? "6 3" : "", 2, kind ? "max" : "min", tt);
+    }
+    for (size_t np = first; np <= nps; np++) {
+        rq_overall_row row;
+        rq_overall_get_row(R->ov, k, np, &row);
+        for (int kind = 0; kind < 2; kind++) {
+            double v = kind ? row.pi_max : row.pi_min;
+            char tt[200];
+            rq_page_circle(w, rq_plot_map(&p->sx, (double)np), rq_plot_map(&p->sy, v), kind ? 3.6 : 3.2,
+                   kind ? "#ffffff" : col, col, 1.4);
+            rq_svg_attr(w, "class", "pi");
+            rq_svg_attr(w, "data-conf", st->conf[c].name);
+            rq_svg_attr_fmt(w, "data-np", "%zu", np);
+            rq_svg_attr(w, "data-kind", kind ? "max" : "min");
+            rq_svg_attr_val(w, "data-value", v);
+            snprintf(tt, sizeof tt, "%s, n_p = %zu: PI %s = %.4g m/s\xC2\xB2 (%.0f distributions%s)",
+                     st->conf[c].name, np, kind ? "max" : "min", v, row.total,
+                     row.exhaustive ? "" : ", searched");
+            rq_page_tooltip(w, tt);
+            rq_svg_close(w);
+        }
+    }
+}
+
+rq_status rq_rep_fig_overall(rep *R)
+{
+    const rq_rt_study *st = R->st;
+    size_t nov = rq_overall_config_count(R->ov), nps = rq_overall_passenger_count(R->ov);
+    if (!nov) return RQ_OK;
+    fig *f = rq_rep_fig_new(R, "overall", NULL, SEC_OVERALL);
+    if (!f) return RQ_ERR_NOMEM;
+    snprintf(f->title, TITLE_LEN, "Performance index against the number of passengers");
     double y0, y1;
-    rq_plot_nice_range(lo - pad, hi + pad, 0, &y0, &y1);
-    if (y0 < 0 && lo >= 0) y0 = 0;
+    overall_range(R, nov, nps, &y0, &y1);
     const double W = 760, H = 450;
     rq_svg w;
     rq_rep_fig_begin(R, f, &w, W, H,
@@ -152,63 +223,7 @@ rq_status rq_rep_fig_overall(rep *R)
         R->figs.n--;
         return RQ_ERR_NOMEM;
     }
-    for (size_t k = 0; k < nov; k++) {
-        size_t c = rq_overall_config(R->ov, k), cs = rq_rep_conf_style(st, c);
-        const char *col = rq_plot_color(cs);
-        size_t n = 0;
-        size_t first = rq_overall_crew_count(R->ov) ? 0 : 1;
-        for (size_t np = first; np <= nps; np++) {
-            rq_overall_row row;
-            rq_overall_get_row(R->ov, k, np, &row);
-            xs[n] = rq_plot_map(&p.sx, (double)np);
-            ys[n++] = rq_plot_map(&p.sy, row.pi_max);
-        }
-        for (size_t np = nps + 1; np-- > first;) {
-            rq_overall_row row;
-            rq_overall_get_row(R->ov, k, np, &row);
-            xs[n] = rq_plot_map(&p.sx, (double)np);
-            ys[n++] = rq_plot_map(&p.sy, row.pi_min);
-        }
-        rq_svg_open(&w, "polygon");
-        rq_svg_attr(&w, "class", "spread");
-        rq_svg_attr(&w, "data-conf", st->conf[c].name);
-        rq_svg_attr_points(&w, "points", n, xs, ys);
-        rq_svg_attr(&w, "fill", col);
-        rq_svg_attr(&w, "fill-opacity", "0.14");
-        rq_svg_close(&w);
-        for (int kind = 0; kind < 2; kind++) {
-            size_t m = 0;
-            for (size_t np = first; np <= nps; np++) {
-                rq_overall_row row;
-                rq_overall_get_row(R->ov, k, np, &row);
-                xs[m] = (double)np;
-                ys[m++] = kind ? row.pi_max : row.pi_min;
-            }
-            char tt[96];
-            snprintf(tt, sizeof tt, "%s: PI %s", st->conf[c].name, kind ? "max" : "min");
-            rq_plot_line(&w, &p, m, xs, ys, col, kind ? "6 3" : "", 2, kind ? "max" : "min", tt);
-        }
-        for (size_t np = first; np <= nps; np++) {
-            rq_overall_row row;
-            rq_overall_get_row(R->ov, k, np, &row);
-            for (int kind = 0; kind < 2; kind++) {
-                double v = kind ? row.pi_max : row.pi_min;
-                char tt[200];
-                rq_page_circle(&w, rq_plot_map(&p.sx, (double)np), rq_plot_map(&p.sy, v), kind ? 3.6 : 3.2,
-                       kind ? "#ffffff" : col, col, 1.4);
-                rq_svg_attr(&w, "class", "pi");
-                rq_svg_attr(&w, "data-conf", st->conf[c].name);
-                rq_svg_attr_fmt(&w, "data-np", "%zu", np);
-                rq_svg_attr(&w, "data-kind", kind ? "max" : "min");
-                rq_svg_attr_val(&w, "data-value", v);
-                snprintf(tt, sizeof tt, "%s, n_p = %zu: PI %s = %.4g m/s\xC2\xB2 (%.0f distributions%s)",
-                         st->conf[c].name, np, kind ? "max" : "min", v, row.total,
-                         row.exhaustive ? "" : ", searched");
-                rq_page_tooltip(&w, tt);
-                rq_svg_close(&w);
-            }
-        }
-    }
+    for (size_t k = 0; k < nov; k++) overall_conf(&w, R, &p, k, nps, xs, ys);
     rq_free(xs);
     rq_free(ys);
     rq_svg_close(&w); /* clip */
