@@ -253,110 +253,201 @@ typedef struct mono_net {
     size_t off;        /* first state in the big system */
 } mono_net;
 
-rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned char *occ, rq_eval_out *out,
-                             char *err, size_t errlen)
+/* One configuration and occupancy as one system: the plant's n unknowns z
+ * then every network's states, N in all.  Plant rows: every port output,
+ * then seat floor x/y; columns: every port input, then the loads. */
+typedef struct mono {
+    const rq_rt_study *st;
+    size_t conf;
+    const unsigned char *occ;
+    mono_net *nets;
+    size_t nnet, n, N;
+    size_t nrow, nports;  /* plant rows; port rows (and columns) among them */
+    size_t *rows, *cols;
+    rq_cplx *E, *Bin, *Cout; /* rq_plant_dynamic's blocks */
+    rq_cplx *A, *b;          /* N x N and the right-hand side, then z */
+    rq_cplx *T;              /* network inputs as functions of z, nu x n */
+} mono;
+
+static void mono_free(mono *m)
 {
-    const rq_plant *pl = st->plant;
-    size_t nnet = st->conf[conf].ndev + st->nseats;
-    rq_status rc = RQ_ERR_NOMEM;
-    mono_net *nets = rq_calloc(nnet, sizeof *nets);
-    size_t n = rq_plant_unknowns(pl), N = n;
-    size_t nrow = 0, ncol = 0;
-    size_t *rows = NULL, *cols = NULL;
-    rq_cplx *E = NULL, *Bin = NULL, *Cout = NULL, *A = NULL, *b = NULL, *T = NULL;
-    rq_zlu lu = {0};
-    out->rcond_min = 1;
-    out->rcond_h = 0;
-    if (!nets) return RQ_ERR_NOMEM;
+    rq_free(m->nets);
+    rq_free(m->rows);
+    rq_free(m->cols);
+    rq_free(m->E);
+    rq_free(m->Bin);
+    rq_free(m->Cout);
+    rq_free(m->A);
+    rq_free(m->b);
+    rq_free(m->T);
+}
+
+/* The layout and the workspaces of configuration conf at occupancy occ;
+ * RQ_ERR_NOMEM (mono_free still required). */
+static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const unsigned char *occ)
+{
+    memset(m, 0, sizeof *m);
+    m->st = st;
+    m->conf = conf;
+    m->occ = occ;
+    m->nnet = st->conf[conf].ndev + st->nseats;
+    m->nets = rq_calloc(m->nnet, sizeof *m->nets);
+    m->n = m->N = rq_plant_unknowns(st->plant);
+    if (!m->nets) return RQ_ERR_NOMEM;
+    mono_net *nets = m->nets;
     for (size_t d = 0; d < st->conf[conf].ndev; d++) nets[d].a = &st->conf[conf].dev[d];
     for (size_t s = 0; s < st->nseats; s++) nets[st->conf[conf].ndev + s].a = &rq_seat_net(&st->seat[s], occ[s])->at;
-    size_t maxp = 0, maxu = 0;
-    for (size_t k = 0; k < nnet; k++) {
+    size_t nrow = 0, ncol = 0, maxu = 0;
+    for (size_t k = 0; k < m->nnet; k++) {
         rq_network_statespace(nets[k].a->net, &nets[k].ss);
-        nets[k].off = N;
-        N += nets[k].ss.nx;
+        nets[k].off = m->N;
+        m->N += nets[k].ss.nx;
         nrow += nets[k].a->nports;
-        if (nets[k].a->nports > maxp) maxp = nets[k].a->nports;
         if (nets[k].ss.nu > maxu) maxu = nets[k].ss.nu;
     }
-    /* plant rows: every port output, then seat floor x/y; columns: every
-     * port input, then the loads */
     size_t nloads = 0;
     for (size_t h = 0; h < st->nh; h++) nloads += st->h[h].nf;
-    rows = rq_malloc((nrow + 2 * st->nseats + 1) * sizeof *rows);
-    cols = rq_malloc((nrow + nloads + 1) * sizeof *cols);
-    if (!rows || !cols) goto done;
-    for (size_t k = 0; k < nnet; k++)
+    m->rows = rq_malloc((nrow + 2 * st->nseats + 1) * sizeof *m->rows);
+    m->cols = rq_malloc((nrow + nloads + 1) * sizeof *m->cols);
+    if (!m->rows || !m->cols) return RQ_ERR_NOMEM;
+    for (size_t k = 0; k < m->nnet; k++)
         for (size_t p = 0; p < nets[k].a->nports; p++) {
-            rows[ncol] = nets[k].a->pout[p];
-            cols[ncol++] = nets[k].a->chan[p];
+            m->rows[ncol] = nets[k].a->pout[p];
+            m->cols[ncol++] = nets[k].a->chan[p];
         }
     nrow = ncol;
     for (size_t s = 0; s < st->nseats; s++)
         for (int a = 0; a < 2; a++)
-            if (st->seat[s].floor_out[a] >= 0) rows[nrow++] = (size_t)st->seat[s].floor_out[a];
-    size_t nports_total = ncol;
-    E = rq_malloc((n * n + 1) * sizeof *E);
-    Bin = rq_malloc((n * (nports_total + nloads) + 1) * sizeof *Bin);
-    Cout = rq_malloc((nrow * n + 1) * sizeof *Cout);
-    A = rq_malloc((N * N + 1) * sizeof *A);
-    b = rq_malloc((N + 1) * sizeof *b);
-    T = rq_malloc((maxu * n + 1) * sizeof *T);
-    if (!E || !Bin || !Cout || !A || !b || !T) goto done;
-    for (size_t h = 0; h < st->nh; h++) {
-        double omega = 2 * M_PI * st->h[h].f_hz;
-        size_t nc = nports_total;
-        for (size_t k = 0; k < st->h[h].nf; k++) cols[nc++] = st->h[h].in[k];
-        rq_plant_dynamic(pl, omega, nrow, rows, nc, cols, E, Bin, Cout);
-        memset(A, 0, N * N * sizeof *A);
-        memset(b, 0, N * sizeof *b);
-        for (size_t j = 0; j < n; j++)
-            for (size_t i = 0; i < n; i++) A[i + j * N] = E[i + j * n];
-        for (size_t k = 0; k < st->h[h].nf; k++)
-            for (size_t i = 0; i < n; i++) b[i] += Bin[i + (nports_total + k) * n] * st->h[h].amp[k];
-        size_t pbase = 0;
-        for (size_t k = 0; k < nnet; k++) {
-            const rq_statespace_view *ss = &nets[k].ss;
-            const rq_network *net = nets[k].a->net;
-            size_t np = nets[k].a->nports, off = nets[k].off;
-            /* T = S(w) Cout_P: network inputs as functions of z */
-            for (size_t q = 0; q < ss->nu; q++) {
-                size_t port = rq_network_input_port(net, q);
-                rq_cplx g = rq_jw_pow(omega, rq_network_input_order(net, q));
-                for (size_t j = 0; j < n; j++) T[q + j * ss->nu] = g * Cout[pbase + port + j * nrow];
-            }
-            for (size_t p = 0; p < np; p++) {
-                const rq_cplx *bcol = Bin + (pbase + p) * n; /* plant input at this port */
-                /* force F_p = C[p,:] x_d + D[p,:] T z enters the plant as -F_p:
-                 * E z + Bin_p F_p = B_L f */
-                for (size_t j = 0; j < n; j++) {
-                    rq_cplx dt = 0;
-                    for (size_t q = 0; q < ss->nu; q++) dt += ss->D[p + q * ss->ldd] * T[q + j * ss->nu];
-                    if (dt != 0)
-                        for (size_t i = 0; i < n; i++) A[i + j * N] += bcol[i] * dt;
-                }
-                for (size_t j = 0; j < ss->nx; j++) {
-                    double c = ss->C[p + j * ss->ldc];
-                    if (c != 0)
-                        for (size_t i = 0; i < n; i++) A[i + (off + j) * N] += bcol[i] * c;
-                }
-            }
-            /* (jw I - A_d) x_d - B_d T z = 0 */
-            for (size_t j = 0; j < ss->nx; j++)
-                for (size_t i = 0; i < ss->nx; i++)
-                    A[off + i + (off + j) * N] = (i == j ? I * omega : 0) - ss->A[i + j * ss->lda];
-            for (size_t j = 0; j < n; j++)
-                for (size_t i = 0; i < ss->nx; i++) {
-                    rq_cplx acc = 0;
-                    for (size_t q = 0; q < ss->nu; q++) acc += ss->B[i + q * ss->ldb] * T[q + j * ss->nu];
-                    A[off + i + j * N] = -acc;
-                }
-            pbase += np;
+            if (st->seat[s].floor_out[a] >= 0) m->rows[nrow++] = (size_t)st->seat[s].floor_out[a];
+    m->nrow = nrow;
+    m->nports = ncol;
+    size_t n = m->n, N = m->N;
+    m->E = rq_malloc((n * n + 1) * sizeof *m->E);
+    m->Bin = rq_malloc((n * (m->nports + nloads) + 1) * sizeof *m->Bin);
+    m->Cout = rq_malloc((nrow * n + 1) * sizeof *m->Cout);
+    m->A = rq_malloc((N * N + 1) * sizeof *m->A);
+    m->b = rq_malloc((N + 1) * sizeof *m->b);
+    m->T = rq_malloc((maxu * n + 1) * sizeof *m->T);
+    if (!m->E || !m->Bin || !m->Cout || !m->A || !m->b || !m->T) return RQ_ERR_NOMEM;
+    return RQ_OK;
+}
+
+/* Network k (its ports from plant row and column pbase) into A: its port
+ * forces fed back into the plant rows, its own dynamics in its rows. */
+static void mono_couple(mono *m, size_t k, size_t pbase, double omega)
+{
+    const rq_statespace_view *ss = &m->nets[k].ss;
+    const rq_network *net = m->nets[k].a->net;
+    size_t np = m->nets[k].a->nports, off = m->nets[k].off, n = m->n, N = m->N, nrow = m->nrow;
+    rq_cplx *A = m->A, *T = m->T;
+    /* T = S(w) Cout_P: network inputs as functions of z */
+    for (size_t q = 0; q < ss->nu; q++) {
+        size_t port = rq_network_input_port(net, q);
+        rq_cplx g = rq_jw_pow(omega, rq_network_input_order(net, q));
+        for (size_t j = 0; j < n; j++) T[q + j * ss->nu] = g * m->Cout[pbase + port + j * nrow];
+    }
+    for (size_t p = 0; p < np; p++) {
+        const rq_cplx *bcol = m->Bin + (pbase + p) * n; /* plant input at this port */
+        /* force F_p = C[p,:] x_d + D[p,:] T z enters the plant as -F_p:
+         * E z + Bin_p F_p = B_L f */
+        for (size_t j = 0; j < n; j++) {
+            rq_cplx dt = 0;
+            for (size_t q = 0; q < ss->nu; q++) dt += ss->D[p + q * ss->ldd] * T[q + j * ss->nu];
+            if (dt != 0)
+                for (size_t i = 0; i < n; i++) A[i + j * N] += bcol[i] * dt;
         }
-        rq_la_err le = rq_zlu_factor(&lu, N, A, N);
+        for (size_t j = 0; j < ss->nx; j++) {
+            double c = ss->C[p + j * ss->ldc];
+            if (c != 0)
+                for (size_t i = 0; i < n; i++) A[i + (off + j) * N] += bcol[i] * c;
+        }
+    }
+    /* (jw I - A_d) x_d - B_d T z = 0 */
+    for (size_t j = 0; j < ss->nx; j++)
+        for (size_t i = 0; i < ss->nx; i++)
+            A[off + i + (off + j) * N] = (i == j ? I * omega : 0) - ss->A[i + j * ss->lda];
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < ss->nx; i++) {
+            rq_cplx acc = 0;
+            for (size_t q = 0; q < ss->nu; q++) acc += ss->B[i + q * ss->ldb] * T[q + j * ss->nu];
+            A[off + i + j * N] = -acc;
+        }
+}
+
+/* A and b of harmonic h: E(jw) of the plant, the loads, every network. */
+static void mono_assemble(mono *m, size_t h, double omega)
+{
+    const rq_rt_study *st = m->st;
+    size_t n = m->n, N = m->N, nc = m->nports;
+    for (size_t k = 0; k < st->h[h].nf; k++) m->cols[nc++] = st->h[h].in[k];
+    rq_plant_dynamic(st->plant, omega, m->nrow, m->rows, nc, m->cols, m->E, m->Bin, m->Cout);
+    memset(m->A, 0, N * N * sizeof *m->A);
+    memset(m->b, 0, N * sizeof *m->b);
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) m->A[i + j * N] = m->E[i + j * n];
+    for (size_t k = 0; k < st->h[h].nf; k++)
+        for (size_t i = 0; i < n; i++) m->b[i] += m->Bin[i + (m->nports + k) * n] * st->h[h].amp[k];
+    size_t pbase = 0;
+    for (size_t k = 0; k < m->nnet; k++) {
+        mono_couple(m, k, pbase, omega);
+        pbase += m->nets[k].a->nports;
+    }
+}
+
+/* Every seat's floor x, y and rating-point acceleration at harmonic h from
+ * the solution in b. */
+static void mono_outputs(const mono *m, size_t h, double omega, rq_eval_out *out)
+{
+    const rq_rt_study *st = m->st;
+    size_t n = m->n, nrow = m->nrow, ndev = st->conf[m->conf].ndev;
+    const rq_cplx *b = m->b, *Cout = m->Cout;
+    size_t frow = m->nports, pbase = 0;
+    for (size_t k = 0; k < ndev; k++) pbase += m->nets[k].a->nports;
+    for (size_t s = 0; s < st->nseats; s++) {
+        const mono_net *mn = &m->nets[ndev + s];
+        const rq_statespace_view *ss = &mn->ss;
+        const rq_network *net = mn->a->net;
+        const rq_rt_seatnet *sn = rq_seat_net(&st->seat[s], m->occ[s]);
+        rq_cplx *acc = out->acc + 3 * (h + s * st->nh);
+        for (int a = 0; a < 2; a++) {
+            acc[a] = 0;
+            if (st->seat[s].floor_out[a] < 0) continue;
+            rq_cplx d = 0;
+            for (size_t j = 0; j < n; j++) d += Cout[frow + j * nrow] * b[j];
+            acc[a] = -omega * omega * d;
+            frow++;
+        }
+        /* rating output: C[r,:] x_d + D[r,:] T z */
+        size_t r = (size_t)sn->rate_out;
+        rq_cplx yv = 0;
+        for (size_t j = 0; j < ss->nx; j++) yv += ss->C[r + j * ss->ldc] * b[mn->off + j];
+        for (size_t q = 0; q < ss->nu; q++) {
+            if (ss->D[r + q * ss->ldd] == 0) continue;
+            size_t port = rq_network_input_port(net, q);
+            rq_cplx g = rq_jw_pow(omega, rq_network_input_order(net, q)), up = 0;
+            for (size_t j = 0; j < n; j++) up += Cout[pbase + port + j * nrow] * b[j];
+            yv += ss->D[r + q * ss->ldd] * g * up;
+        }
+        acc[2] = yv * rq_jw_pow(omega, 2 - sn->rate_order);
+        pbase += mn->a->nports;
+    }
+}
+
+rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned char *occ, rq_eval_out *out,
+                             char *err, size_t errlen)
+{
+    mono m;
+    rq_zlu lu = {0};
+    out->rcond_min = 1;
+    out->rcond_h = 0;
+    rq_status rc = mono_init(&m, st, conf, occ);
+    for (size_t h = 0; rc == RQ_OK && h < st->nh; h++) {
+        double omega = 2 * M_PI * st->h[h].f_hz;
+        mono_assemble(&m, h, omega);
+        rq_la_err le = rq_zlu_factor(&lu, m.N, m.A, m.N);
         if (le == RQ_LA_NOMEM) {
             rc = RQ_ERR_NOMEM;
-            goto done;
+            break;
         }
         if (lu.rcond < out->rcond_min || h == 0) {
             out->rcond_min = lu.rcond;
@@ -364,56 +455,15 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
         }
         /* the interface path's test (RQ_LA_RCOND_MIN), so that the check
          * does not accept a system the interface path refuses */
-        if (le != RQ_LA_OK || !(lu.rcond > RQ_LA_RCOND_MIN) || rq_zlu_solve(&lu, 1, b, N) != RQ_LA_OK) {
+        if (le != RQ_LA_OK || !(lu.rcond > RQ_LA_RCOND_MIN) || rq_zlu_solve(&lu, 1, m.b, m.N) != RQ_LA_OK) {
             rq_coupled_singular(err, errlen, "monolithic system", st, conf, h, lu.rcond);
             rc = RQ_ERR_NUMERIC;
-            goto done;
+            break;
         }
         rq_zlu_free(&lu);
-        /* outputs */
-        size_t frow = nports_total;
-        pbase = 0;
-        for (size_t k = 0; k < st->conf[conf].ndev; k++) pbase += nets[k].a->nports;
-        for (size_t s = 0; s < st->nseats; s++) {
-            mono_net *mn = &nets[st->conf[conf].ndev + s];
-            const rq_statespace_view *ss = &mn->ss;
-            const rq_network *net = mn->a->net;
-            const rq_rt_seatnet *sn = rq_seat_net(&st->seat[s], occ[s]);
-            rq_cplx *acc = out->acc + 3 * (h + s * st->nh);
-            for (int a = 0; a < 2; a++) {
-                acc[a] = 0;
-                if (st->seat[s].floor_out[a] < 0) continue;
-                rq_cplx d = 0;
-                for (size_t j = 0; j < n; j++) d += Cout[frow + j * nrow] * b[j];
-                acc[a] = -omega * omega * d;
-                frow++;
-            }
-            /* rating output: C[r,:] x_d + D[r,:] T z */
-            size_t r = (size_t)sn->rate_out;
-            rq_cplx yv = 0;
-            for (size_t j = 0; j < ss->nx; j++) yv += ss->C[r + j * ss->ldc] * b[mn->off + j];
-            for (size_t q = 0; q < ss->nu; q++) {
-                if (ss->D[r + q * ss->ldd] == 0) continue;
-                size_t port = rq_network_input_port(net, q);
-                rq_cplx g = rq_jw_pow(omega, rq_network_input_order(net, q)), up = 0;
-                for (size_t j = 0; j < n; j++) up += Cout[pbase + port + j * nrow] * b[j];
-                yv += ss->D[r + q * ss->ldd] * g * up;
-            }
-            acc[2] = yv * rq_jw_pow(omega, 2 - sn->rate_order);
-            pbase += mn->a->nports;
-        }
+        mono_outputs(&m, h, omega, out);
     }
-    rc = RQ_OK;
-done:
     rq_zlu_free(&lu);
-    rq_free(nets);
-    rq_free(rows);
-    rq_free(cols);
-    rq_free(E);
-    rq_free(Bin);
-    rq_free(Cout);
-    rq_free(A);
-    rq_free(b);
-    rq_free(T);
+    mono_free(&m);
     return rc;
 }
