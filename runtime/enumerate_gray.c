@@ -101,7 +101,9 @@ static void walk_fail(walker *k, rq_status rc, const char *msg)
     rq_enum_fail(k->pl, k->task, rc, msg);
 }
 
-static double frate_av2(const frate *f, const double *rr, const double *ri)
+/* a_v^2 of a seat in the straight-line form (plan->fast): once per seated
+ * person per leaf, so inline, keeping the leaf's sum in a register. */
+static inline double frate_av2(const frate *f, const double *rr, const double *ri)
 {
     double vr = rr[f->z], vi = ri[f->z];
     double zr = f->cr * vr - f->ci * vi, zi = f->cr * vi + f->ci * vr;
@@ -239,11 +241,10 @@ static int gray_alloc(const plan *p, xjob *job, size_t ntask, size_t nworkers)
     job->stat = rq_calloc(ntask * (m + 1) + 1, sizeof *job->stat);
     job->drift = rq_calloc(ntask + 1, sizeof *job->drift);
     job->checks = rq_calloc(ntask + 1, sizeof *job->checks);
-    job->ext = rq_calloc(2 * (m + 1), 1);
     job->buf = rq_calloc(nworkers, sizeof *job->buf);
     job->check = rq_calloc(nworkers, sizeof *job->check);
     job->occ = rq_calloc(nworkers, sizeof *job->occ);
-    if (!job->stat || !job->drift || !job->checks || !job->ext || !job->buf || !job->check || !job->occ) return -1;
+    if (!job->stat || !job->drift || !job->checks || !job->buf || !job->check || !job->occ) return -1;
     for (size_t i = 0; i < nworkers; i++) {
         job->buf[i] = rq_calloc(m + 2, sizeof *job->buf[i]);
         job->occ[i] = rq_calloc(m + 1, 1);
@@ -251,7 +252,8 @@ static int gray_alloc(const plan *p, xjob *job, size_t ntask, size_t nworkers)
         for (size_t d = job->t; d <= m; d++)
             if (rq_enum_sbuf_init(p, p->cstart[d], &job->buf[i][d]) != 0) return -1;
     }
-    return 0;
+    job->ext = rq_calloc(2 * (m + 1), 1);
+    return job->ext ? 0 : -1;
 }
 
 static void gray_free(const plan *p, xjob *job, size_t nworkers)

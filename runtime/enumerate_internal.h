@@ -239,7 +239,7 @@ typedef struct accum {
 
 void rq_enum_accum_add(accum *A, double n, double mean, double m2);
 
-/* ---- the result (enumerate.c) ------------------------------------------------ */
+/* ---- the result (enumerate.c) ------------------------------------------------- */
 
 struct rq_overall {
     const rq_rt_study *st;
@@ -259,8 +259,9 @@ double rq_enum_binom(size_t n, size_t k);
 void rq_enum_row_set(const plan *p, rq_overall_row *w, unsigned long long count, int exact, double min, double max,
                      const accum *A, const unsigned char *omin, const unsigned char *omax);
 
-/* The run's statistics of a finished pool: fresh solves, distributions,
- * threads, and the refactorisation period. */
+/* The run's statistics of a finished pool into ov: fresh solves,
+ * distributions, threads, and the refactorisation period
+ * (enumerate_pool.c). */
 void rq_enum_pool_stats(const pool *pl, rq_overall *ov, unsigned period);
 
 /* ---- the engines ---------------------------------------------------------------- */
