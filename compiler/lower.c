@@ -380,7 +380,7 @@ static rq_lower_why condense(lw *w)
     for (size_t j = 0; j < nb; j++)
         for (size_t i = 0; i < ns; i++) RQ_IJ(Rb, ns, i, j) = -RQ_IJ(Kqb, ni, nr + i, j);
     if (ns) {
-        rq_lower_why why = lu_or(&w->Ls, ns, Kss, &w->la, 1e-13);
+        rq_lower_why why = lu_or(&w->Ls, ns, Kss, &w->la, RQ_LA_RCOND_MIN);
         if (why == RQ_LOWER_UNHELD) blame(pl, Kss, ns, w->P + nr * ni, ni, w->net->iidx, w->fail);
         if (why) return why;
         if ((w->la = rq_lu_solve(&w->Ls, 0, nr, Rq, ns)) || (w->la = rq_lu_solve(&w->Ls, 0, nb, Rb, ns)))
@@ -409,7 +409,7 @@ static rq_lower_why damped_rows(lw *w)
     if (w->pl.oom) return RQ_LOWER_NOMEM;
     for (size_t j = 0; j < nd; j++)
         for (size_t i = 0; i < nd; i++) RQ_IJ(Cdd, nd, i, j) = RQ_IJ(Cqq, ni, nm + i, nm + j);
-    rq_lower_why why = lu_or(&w->Ld, nd, Cdd, &w->la, 0.0);
+    rq_lower_why why = lu_or(&w->Ld, nd, Cdd, &w->la, RQ_LA_RCOND_MIN);
     if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_DAMPING;
     if (why) return why;
     for (size_t i = 0; i < nd; i++) {
@@ -439,7 +439,7 @@ static rq_lower_why massive_rows(lw *w)
     if (w->pl.oom) return RQ_LOWER_NOMEM;
     for (size_t j = 0; j < nm; j++)
         for (size_t i = 0; i < nm; i++) RQ_IJ(Mmm, nm, i, j) = RQ_IJ(Mqq, ni, i, j);
-    rq_lower_why why = lu_or(&w->Lm, nm, Mmm, &w->la, 0.0);
+    rq_lower_why why = lu_or(&w->Lm, nm, Mmm, &w->la, RQ_LA_RCOND_MIN);
     if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_MASS;
     if (why) return why;
     for (size_t i = 0; i < nm; i++) {

@@ -1,6 +1,6 @@
 /*
  * enumerate.h — the overall cabin rating over seating distributions (paper
- * §2.4.2 and §4.2, Eq. 14–16; DESIGN §4 "Overall rating"; docs/overall.md).
+ * §2.4.2 and §4.2, Eq. 14–16; docs/overall.md).
  *
  * For every configuration of a study and every passenger count
  * n_p = 0 … N_s, rideq evaluates the C(N_s, n_p) seating distributions

@@ -32,10 +32,11 @@
 #include "la.h"
 #include "rideq.h"
 
-/* Below this reciprocal condition number the a-priori forward error bound
- * rcond^-1 * eps exceeds 1/64: fewer than two significant digits can be
- * vouched for, and the frequency is treated as lying on a pole. */
-#define RQ_FRF_RCOND_MIN (64.0 * DBL_EPSILON)
+/* Below this reciprocal condition number (la.h's one threshold: the
+ * a-priori forward error bound eps / rcond passes 2 %, fewer than two
+ * significant digits can be vouched for) the frequency is treated as lying
+ * on a pole. */
+#define RQ_FRF_RCOND_MIN RQ_LA_RCOND_MIN
 
 /* Plan flags (bitwise or; 0 for the defaults). */
 enum {

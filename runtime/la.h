@@ -32,6 +32,18 @@ const char *rq_la_strerror(rq_la_err e);
 /* Element access for a column-major array with leading dimension ld. */
 #define RQ_IJ(a, ld, i, j) ((a)[(size_t)(i) + (size_t)(j) * (size_t)(ld)])
 
+/* The one conditioning threshold: the smallest reciprocal condition
+ * estimate of a factorisation rideq goes on with.  Below it the a-priori
+ * relative error bound eps / rcond passes 2 % (eps = 2.2e-16): fewer than
+ * two significant digits would be left, so the system is reported as
+ * singular instead.  Applied to the interface system I + H Z
+ * (interface.c), the monolithic check (couple.c), a network's dynamic
+ * stiffness with its ports held (network.c), the plant frequency response
+ * per frequency (frf.c), a modal plant's mass matrix (plant.c) and the
+ * condensations of lowering (K_ss, C_dd, M_mm in compiler/lower.c)
+ * (docs/networks.md, docs/robustness.md, docs/theory.md). */
+#define RQ_LA_RCOND_MIN 1e-14
+
 /* ---- LU factorisation (dgetrf/dgecon/dgetrs, zgetrf/zgecon/zgetrs) ----- */
 
 /* Holds the factors; owns a and piv.  rcond is LAPACK's estimate of the

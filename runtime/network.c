@@ -183,7 +183,7 @@ static rq_status zsolve(const rq_network *net, rq_cplx s, rq_cplx *Z, size_t ldz
         st = RQ_ERR_NOMEM;
         goto out;
     }
-    if (e != RQ_LA_OK || lu.rcond < 1e-14) {
+    if (e != RQ_LA_OK || lu.rcond < RQ_LA_RCOND_MIN) {
         st = RQ_ERR_NUMERIC;
         goto out;
     }

@@ -250,7 +250,7 @@ rq_status rq_plant_state_space(const rq_plant *p, size_t nin, const size_t *in, 
         memcpy(R + n * n, p->Cv, n * n * sizeof *R);
         for (size_t j = 0; j < nin; j++) memcpy(R + 2 * n * n + j * n, p->V + in[j] * n, n * sizeof *R);
         rq_la_err le = rq_lu_factor(&lu, n, p->M, n);
-        if (le == RQ_LA_OK && !(lu.rcond > 1e-13)) le = RQ_LA_SINGULAR;
+        if (le == RQ_LA_OK && !(lu.rcond > RQ_LA_RCOND_MIN)) le = RQ_LA_SINGULAR;
         if (le == RQ_LA_OK) le = rq_lu_solve(&lu, 0, 2 * n + nin, R, n);
         rq_lu_free(&lu);
         if (le != RQ_LA_OK) {
