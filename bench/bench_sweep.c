@@ -10,6 +10,9 @@
  * CSV metric,value,unit on stdout.
  */
 #include <stdio.h>
+#ifdef __GLIBC__
+#include <malloc.h> /* after a libc header: __GLIBC__ comes from <features.h> */
+#endif
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
@@ -39,8 +42,14 @@ static char *slurp(const char *path)
 
 int main(void)
 {
-    /* as the rideq command does at start (rideq.h, rq_blas_set_threads) */
+    /* what the rideq command does at start (cli/main.c): the BLAS on one
+     * thread and glibc's heap trim threshold raised, so that the points'
+     * session arenas are not handed back to the kernel after every point */
     rq_blas_set_threads(1);
+#if defined(M_TRIM_THRESHOLD) && defined(M_MMAP_THRESHOLD)
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+#endif
     const char *mode = getenv("BENCH");
     int smoke = mode && !strcmp(mode, "smoke");
     rq_session *s = rq_session_new();

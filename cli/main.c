@@ -44,15 +44,19 @@ static void help(FILE *out)
 /* The process is the command's, so the command (not the library) sets what
  * is process-wide: the BLAS on one thread, so that results are the same
  * bytes on every core count (rq_blas_set_threads in rideq.h), and glibc's
- * heap trim threshold raised: every sweep point builds and frees a session
- * arena, and with the default (128 KiB) each free handed the heap top back
- * to the kernel and the next point faulted it in again — half of a small
- * point's time went to brk and page faults. */
+ * heap kept: every sweep point builds and frees a session arena and its
+ * matrices, and with the defaults each free handed memory back to the
+ * kernel (the heap top above 128 KiB, every block above the mmap threshold)
+ * and the next point faulted it in again — half of a small point's time
+ * went to brk, munmap and page faults.  Setting the trim threshold freezes
+ * glibc's otherwise adaptive mmap threshold at 128 KiB, so that one is set
+ * too (32 MiB, glibc's largest default: bigger blocks are rare). */
 static void configure_process(void)
 {
     rq_blas_set_threads(1);
-#ifdef M_TRIM_THRESHOLD
+#if defined(M_TRIM_THRESHOLD) && defined(M_MMAP_THRESHOLD)
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
 #endif
 }
 
