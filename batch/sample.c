@@ -86,7 +86,7 @@ double rq_norm_ppf(double p)
 
 int rq_lhs(rq_rng *r, size_t n, size_t d, double *u)
 {
-    size_t *perm = rq_malloc((n + 1) * sizeof *perm);
+    size_t *perm = rq_malloc_array(n + 1, sizeof *perm);
     if (!perm) return -1;
     for (size_t k = 0; k < d; k++) {
         for (size_t i = 0; i < n; i++) perm[i] = i;

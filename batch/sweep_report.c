@@ -372,10 +372,10 @@ rq_status rq_sweep_report_write(const rq_batch *b, const rq_pt_record *rec, cons
     R.errlen = errlen;
     if (errlen) err[0] = '\0';
     size_t nbuf = 2 * (R.np + 1);
-    R.val = rq_malloc((R.np * R.nc + 1) * sizeof *R.val);
-    double *xs = rq_malloc(nbuf * sizeof *xs), *ys = rq_malloc(nbuf * sizeof *ys);
-    size_t *idx = rq_malloc(nbuf * sizeof *idx), *amin = rq_malloc((R.nc + 1) * sizeof *amin);
-    size_t *cols = rq_malloc((R.nc + 1) * sizeof *cols);
+    R.val = rq_malloc_array(R.np * R.nc + 1, sizeof *R.val);
+    double *xs = rq_malloc_array(nbuf, sizeof *xs), *ys = rq_malloc_array(nbuf, sizeof *ys);
+    size_t *idx = rq_malloc_array(nbuf, sizeof *idx), *amin = rq_malloc_array(R.nc + 1, sizeof *amin);
+    size_t *cols = rq_malloc_array(R.nc + 1, sizeof *cols);
     char *done = rq_calloc(R.nc + 1, 1);
     rq_status rc = RQ_ERR_NOMEM;
     if (!R.val || !xs || !ys || !idx || !amin || !cols || !done) goto nomem;
@@ -401,7 +401,7 @@ rq_status rq_sweep_report_write(const rq_batch *b, const rq_pt_record *rec, cons
             if ((rc = rq_srep_fig_heat(&R, k)) == RQ_OK && b->shape[1] > 1) rc = rq_srep_fig_rows(&R, k, xs, ys, idx);
         }
     } else if (b->nparams == 1) {
-        xkey *key = rq_malloc((R.np + 1) * sizeof *key);
+        xkey *key = rq_malloc_array(R.np + 1, sizeof *key);
         if (!key) goto nomem;
         for (size_t i = 0; i < R.np; i++) key[i] = (xkey){param(&R, i, 0), i};
         qsort(key, R.np, sizeof *key, cmp_xkey);
@@ -457,7 +457,7 @@ rq_status rq_optimize_report_write(const rq_batch *b, size_t nhist, const double
     R.err = err;
     R.errlen = errlen;
     if (errlen) err[0] = '\0';
-    double *xs = rq_malloc((2 * nhist + 2) * sizeof *xs), *ys = rq_malloc((2 * nhist + 2) * sizeof *ys);
+    double *xs = rq_malloc_array(2 * nhist + 2, sizeof *xs), *ys = rq_malloc_array(2 * nhist + 2, sizeof *ys);
     rq_status rc = RQ_ERR_NOMEM;
     if (!xs || !ys) rq_srep_set_err(&R, "out of memory");
     else if ((rc = rq_srep_fig_history(&R, xs, ys)) == RQ_OK && (rc = rq_srep_fig_variables(&R, xs, ys)) == RQ_OK)

@@ -27,13 +27,13 @@ rq_status rq_net_seat(rq_session *s, const rq_network *seat, const char *floor_n
     const double *Ms, *Cs, *Ks, *Mo = NULL, *Co = NULL, *Ko = NULL;
     size_t ns = rq_net_matrices(seat, &Ms, &Cs, &Ks), no = occ ? rq_net_matrices(occ, &Mo, &Co, &Ko) : 0;
     /* occupant DOF k -> combined DOF map[k] */
-    size_t *map = rq_malloc((no + 1) * sizeof *map);
+    size_t *map = rq_malloc_array(no + 1, sizeof *map);
     size_t n = ns, nout_max = 1 + rq_network_output_count(seat) + (occ ? rq_network_output_count(occ) : 0);
     rq_status rc = RQ_ERR_INPUT;
     double *M = NULL, *C = NULL, *K = NULL;
     const char **dnode = NULL, **dcomp = NULL;
     unsigned char *port = NULL;
-    rq_net_outspec *outs = rq_malloc(nout_max * sizeof *outs);
+    rq_net_outspec *outs = rq_malloc_array(nout_max, sizeof *outs);
     if (!map || !outs) {
         rc = RQ_ERR_NOMEM;
         goto done;

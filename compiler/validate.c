@@ -257,7 +257,7 @@ static void check_unique(vctx *v, const rq_node *inst)
     size_t cap = 32;
     while (cap < 2 * n) cap *= 2;
     size_t *slot = rq_calloc(cap, sizeof *slot); /* index + 1 of a first occurrence */
-    uint64_t *hash = rq_malloc(n * sizeof *hash);
+    uint64_t *hash = rq_malloc_array(n, sizeof *hash);
     if (!slot || !hash) {
         v->s->oom = 1;
         v->errors++;

@@ -79,12 +79,12 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     if (!ifc) return RQ_ERR_NOMEM;
     size_t maxp = count_ports(st) + 1, maxl = 1, maxs = 2 * st->nseats + 1;
     for (size_t h = 0; h < st->nh; h++) maxl += st->h[h].nf;
-    ifc->P = rq_malloc(maxp * sizeof *ifc->P);
-    ifc->Pout = rq_malloc(maxp * sizeof *ifc->Pout);
-    ifc->pidx = rq_malloc((pl->m + 1) * sizeof *ifc->pidx);
-    ifc->L = rq_malloc(maxl * sizeof *ifc->L);
-    ifc->S = rq_malloc(maxs * sizeof *ifc->S);
-    ifc->sidx = rq_malloc((pl->p + 1) * sizeof *ifc->sidx);
+    ifc->P = rq_malloc_array(maxp, sizeof *ifc->P);
+    ifc->Pout = rq_malloc_array(maxp, sizeof *ifc->Pout);
+    ifc->pidx = rq_malloc_array(pl->m + 1, sizeof *ifc->pidx);
+    ifc->L = rq_malloc_array(maxl, sizeof *ifc->L);
+    ifc->S = rq_malloc_array(maxs, sizeof *ifc->S);
+    ifc->sidx = rq_malloc_array(pl->p + 1, sizeof *ifc->sidx);
     if (!ifc->P || !ifc->Pout || !ifc->pidx || !ifc->L || !ifc->S || !ifc->sidx) goto fail;
     for (size_t i = 0; i < pl->m; i++) ifc->pidx[i] = -1;
     for (size_t i = 0; i < pl->p; i++) ifc->sidx[i] = -1;
@@ -112,8 +112,8 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     size_t nr = ifc->nP + ifc->nS, ncol = ifc->nP + ifc->nL;
     ifc->G = rq_calloc(nr * ncol * (st->nh ? st->nh : 1), sizeof *ifc->G);
     ifc->f = rq_calloc(ifc->nL * (st->nh ? st->nh : 1) + 1, sizeof *ifc->f);
-    size_t *rows = rq_malloc((nr + 1) * sizeof *rows), *cols = rq_malloc((ncol + 1) * sizeof *cols);
-    double *omega = rq_malloc((st->nh + 1) * sizeof *omega);
+    size_t *rows = rq_malloc_array(nr + 1, sizeof *rows), *cols = rq_malloc_array(ncol + 1, sizeof *cols);
+    double *omega = rq_malloc_array(st->nh + 1, sizeof *omega);
     if (!ifc->G || !ifc->f || !rows || !cols || !omega) {
         rq_free(rows);
         rq_free(cols);
@@ -180,10 +180,10 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
     size_t nP = ifc->nP, nS = ifc->nS, nr = nP + nS;
     size_t mp = max_ports(st, conf), mo = max_outputs(st);
     rq_status rc = RQ_ERR_NOMEM;
-    rq_cplx *Z = rq_calloc(nP * nP + 1, sizeof *Z), *S = rq_malloc((nP * nP + 1) * sizeof *S);
-    rq_cplx *u = rq_malloc((nP + 1) * sizeof *u), *ys = rq_malloc((nS + 1) * sizeof *ys);
-    rq_cplx *Zu = rq_malloc((nP + 1) * sizeof *Zu), *work = rq_malloc((mp * mp + mp + 1) * sizeof *work);
-    rq_cplx *y = rq_malloc((mo + 1) * sizeof *y);
+    rq_cplx *Z = rq_calloc(nP * nP + 1, sizeof *Z), *S = rq_malloc_array(nP * nP + 1, sizeof *S);
+    rq_cplx *u = rq_malloc_array(nP + 1, sizeof *u), *ys = rq_malloc_array(nS + 1, sizeof *ys);
+    rq_cplx *Zu = rq_malloc_array(nP + 1, sizeof *Zu), *work = rq_malloc_array(mp * mp + mp + 1, sizeof *work);
+    rq_cplx *y = rq_malloc_array(mo + 1, sizeof *y);
     rq_zlu lu = {0};
     out->rcond_min = 1;
     out->rcond_h = 0;
@@ -307,8 +307,8 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
     }
     size_t nloads = 0;
     for (size_t h = 0; h < st->nh; h++) nloads += st->h[h].nf;
-    m->rows = rq_malloc((nrow + 2 * st->nseats + 1) * sizeof *m->rows);
-    m->cols = rq_malloc((nrow + nloads + 1) * sizeof *m->cols);
+    m->rows = rq_malloc_array(nrow + 2 * st->nseats + 1, sizeof *m->rows);
+    m->cols = rq_malloc_array(nrow + nloads + 1, sizeof *m->cols);
     if (!m->rows || !m->cols) return RQ_ERR_NOMEM;
     for (size_t k = 0; k < m->nnet; k++)
         for (size_t p = 0; p < nets[k].a->nports; p++) {
@@ -322,12 +322,12 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
     m->nrow = nrow;
     m->nports = ncol;
     size_t n = m->n, N = m->N;
-    m->E = rq_malloc((n * n + 1) * sizeof *m->E);
+    m->E = rq_malloc_array(n * n + 1, sizeof *m->E);
     m->Bin = rq_malloc((n * (m->nports + nloads) + 1) * sizeof *m->Bin);
-    m->Cout = rq_malloc((nrow * n + 1) * sizeof *m->Cout);
-    m->A = rq_malloc((N * N + 1) * sizeof *m->A);
-    m->b = rq_malloc((N + 1) * sizeof *m->b);
-    m->T = rq_malloc((maxu * n + 1) * sizeof *m->T);
+    m->Cout = rq_malloc_array(nrow * n + 1, sizeof *m->Cout);
+    m->A = rq_malloc_array(N * N + 1, sizeof *m->A);
+    m->b = rq_malloc_array(N + 1, sizeof *m->b);
+    m->T = rq_malloc_array(maxu * n + 1, sizeof *m->T);
     if (!m->E || !m->Bin || !m->Cout || !m->A || !m->b || !m->T) return RQ_ERR_NOMEM;
     return RQ_OK;
 }

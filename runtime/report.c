@@ -103,8 +103,8 @@ static rq_status plant_modes(rep *R)
 {
     const rq_plant *pl = R->st->plant;
     size_t n = pl->form == RQ_PLANT_SS ? pl->n : 2 * pl->n;
-    rq_cplx *p = rq_malloc((n + 1) * sizeof *p);
-    double *fz = rq_malloc((2 * n + 2) * sizeof *fz);
+    rq_cplx *p = rq_malloc_array(n + 1, sizeof *p);
+    double *fz = rq_malloc_array(2 * n + 2, sizeof *fz);
     if (!p || !fz) {
         rq_free(p);
         rq_free(fz);
@@ -129,8 +129,8 @@ static rq_status plant_modes(rep *R)
         m++;
     }
     qsort(fz, m, 2 * sizeof *fz, cmp_mode);
-    R->mode_f = rq_malloc((m + 1) * sizeof *R->mode_f);
-    R->mode_z = rq_malloc((m + 1) * sizeof *R->mode_z);
+    R->mode_f = rq_malloc_array(m + 1, sizeof *R->mode_f);
+    R->mode_z = rq_malloc_array(m + 1, sizeof *R->mode_z);
     if (!R->mode_f || !R->mode_z) rc = RQ_ERR_NOMEM;
     for (size_t k = 0; rc != RQ_ERR_NOMEM && k < m; k++) {
         R->mode_f[k] = fz[2 * k];
@@ -206,7 +206,7 @@ rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const
         if (R.nps >= 2 && R.nov && (rc = rq_rep_seatmaps(&R)) != RQ_OK) goto fail;
     }
     if (R.has_frf) {
-        buf = rq_malloc((R.frf.nf + 1) * sizeof *buf);
+        buf = rq_malloc_array(R.frf.nf + 1, sizeof *buf);
         if (!buf) goto nomem;
         for (size_t s = 0; s < st->nseats; s++)
             if ((rc = rq_rep_fig_frf(&R, s, buf)) != RQ_OK) goto fail;

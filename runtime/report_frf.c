@@ -72,7 +72,7 @@ rq_status rq_report_frf_compute(const rq_results *r, size_t npoints, double from
     rq_cplx *u = NULL;
     rq_interface *ifc = NULL;
     size_t cap = npoints + st->nh;
-    out->f_hz = rq_malloc(cap * sizeof *out->f_hz);
+    out->f_hz = rq_malloc_array(cap, sizeof *out->f_hz);
     if (!out->f_hz) goto fail;
     size_t nf = 0;
     for (size_t k = 0; k < npoints; k++)
@@ -98,8 +98,8 @@ rq_status rq_report_frf_compute(const rq_results *r, size_t npoints, double from
     out->nconf = st->nconf;
     out->nseats = st->nseats;
     hh = rq_calloc(nf + 1, sizeof *hh);
-    u = rq_malloc((hp->nf + 1) * sizeof *u);
-    out->acc = rq_malloc((3 * nf * st->nseats * st->nconf + 1) * sizeof *out->acc);
+    u = rq_malloc_array(hp->nf + 1, sizeof *u);
+    out->acc = rq_malloc_array(3 * nf * st->nseats * st->nconf + 1, sizeof *out->acc);
     if (!hh || !u || !out->acc) goto fail;
     for (size_t i = 0; i < hp->nf; i++) u[i] = hp->amp[i] / norm;
     for (size_t k = 0; k < nf; k++) {

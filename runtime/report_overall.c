@@ -31,7 +31,7 @@ rq_status rq_rep_dists_compute(rep *R)
     if (R->nps < 2 || !R->nov) return RQ_OK;
     rq_status rc = RQ_ERR_NOMEM;
     rq_interface *ifc = NULL;
-    rq_cplx *acc = rq_malloc((3 * st->nh * st->nseats + 1) * sizeof *acc);
+    rq_cplx *acc = rq_malloc_array(3 * st->nh * st->nseats + 1, sizeof *acc);
     size_t nd = R->nov * (R->nps + 1) * 2;
     R->dist = rq_calloc(nd + 1, sizeof *R->dist);
     if (!acc || !R->dist) goto done;
@@ -215,7 +215,7 @@ rq_status rq_rep_fig_overall(rep *R)
     p.xtarget = nps < 12 ? (int)nps + 1 : 8; /* a tick per passenger count when they fit */
     rq_plot_panel_begin(&w, &p, "overall", RQ_PLOT_LABELS, "passengers n_p", RQ_PLOT_LABELS, "PI (m/s\xC2\xB2)");
     rq_plot_clip_begin(&w, &p);
-    double *xs = rq_malloc((2 * nps + 3) * sizeof *xs), *ys = rq_malloc((2 * nps + 3) * sizeof *ys);
+    double *xs = rq_malloc_array(2 * nps + 3, sizeof *xs), *ys = rq_malloc_array(2 * nps + 3, sizeof *ys);
     if (!xs || !ys) {
         rq_free(xs);
         rq_free(ys);

@@ -31,8 +31,8 @@ static rq_status cabin_init(rep *R, cabin *cb)
 {
     const rq_rt_study *st = R->st;
     memset(cb, 0, sizeof *cb);
-    cb->px = rq_malloc((st->nseats + 1) * sizeof *cb->px);
-    cb->py = rq_malloc((st->nseats + 1) * sizeof *cb->py);
+    cb->px = rq_malloc_array(st->nseats + 1, sizeof *cb->px);
+    cb->py = rq_malloc_array(st->nseats + 1, sizeof *cb->py);
     if (!cb->px || !cb->py) return RQ_ERR_NOMEM;
     int all = 1;
     for (size_t s = 0; s < st->nseats; s++) all &= st->seat[s].has_at;

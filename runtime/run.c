@@ -14,8 +14,8 @@
 rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r)
 {
     size_t nh = st->nh;
-    double *re = rq_malloc((3 * nh + 1) * sizeof *re), *im = rq_malloc((3 * nh + 1) * sizeof *im);
-    double *f = rq_malloc((nh + 1) * sizeof *f);
+    double *re = rq_malloc_array(3 * nh + 1, sizeof *re), *im = rq_malloc_array(3 * nh + 1, sizeof *im);
+    double *f = rq_malloc_array(nh + 1, sizeof *f);
     rq_iso_harmonic_axis ax[3];
     size_t nax = 0;
     size_t axis_of[3];
@@ -141,16 +141,16 @@ static rq_status plant_poles(const rq_rt_study *st, const rq_interface *ifc, rq_
     size_t n = st->plant->form == RQ_PLANT_SS ? st->plant->n : 2 * st->plant->n, np = 0;
     rq_cplx *p = NULL;
     double *re = NULL, *im = NULL;
-    double *w = rq_malloc((st->nh + 1) * sizeof *w);
+    double *w = rq_malloc_array(st->nh + 1, sizeof *w);
     rq_status rc = RQ_ERR_NOMEM;
     if (!w) goto done;
     if (ifc && ifc->plan) {
         /* the interface's plan already holds the reduced plant */
         if ((rc = rq_frf_plan_poles(ifc->plan, &np, &re, &im)) != RQ_OK) goto done;
     } else {
-        p = rq_malloc((n + 1) * sizeof *p);
-        re = rq_malloc((n + 1) * sizeof *re);
-        im = rq_malloc((n + 1) * sizeof *im);
+        p = rq_malloc_array(n + 1, sizeof *p);
+        re = rq_malloc_array(n + 1, sizeof *re);
+        im = rq_malloc_array(n + 1, sizeof *im);
         if (!p || !re || !im) goto done;
         np = rq_plant_poles(st->plant, p, n, &rc);
         if (rc != RQ_OK) goto done;
