@@ -1016,13 +1016,17 @@ rq_network *rq_net_compile_doc(rq_session *s, const rq_doc *doc)
     if (nerr(e)) return NULL;
 
     size_t n = kp.n;
-    double *M = rq_salloc(s, (n * n + 1) * sizeof *M), *C = rq_salloc(s, (n * n + 1) * sizeof *C),
-           *K = rq_salloc(s, (n * n + 1) * sizeof *K);
+    /* every DOF kept (the usual case): the assembled matrices are the spec's,
+     * without a second dense copy of each */
+    int all = n == e->n;
+    double *M = all ? e->M : rq_salloc(s, (n * n + 1) * sizeof *M);
+    double *C = all ? e->C : rq_salloc(s, (n * n + 1) * sizeof *C);
+    double *K = all ? e->K : rq_salloc(s, (n * n + 1) * sizeof *K);
     unsigned char *port = rq_salloc(s, n + 1), *hidden = rq_salloc(s, n + 1);
     const char **dn = rq_salloc(s, (n + 1) * sizeof *dn), **dc = rq_salloc(s, (n + 1) * sizeof *dc);
     if (!M || !C || !K || !port || !hidden || !dn || !dc) return NULL;
     for (size_t b = 0; b < n; b++) {
-        for (size_t a = 0; a < n; a++) {
+        for (size_t a = 0; a < n && !all; a++) {
             RQ_IJ(M, n, a, b) = RQ_IJ(e->M, e->n, orig[a], orig[b]);
             RQ_IJ(C, n, a, b) = RQ_IJ(e->C, e->n, orig[a], orig[b]);
             RQ_IJ(K, n, a, b) = RQ_IJ(e->K, e->n, orig[a], orig[b]);

@@ -215,7 +215,7 @@ int rq_kind_check_study(rq_session *s, const rq_doc *doc);
 #define RQ_DEFAULT_MAX_EXPR_DEPTH   100
 #define RQ_DEFAULT_MAX_STRING       65536LL
 #define RQ_DEFAULT_MAX_ELEMENTS     200000LL
-#define RQ_DEFAULT_MAX_DOFS         8192LL
+#define RQ_DEFAULT_MAX_DOFS         2048LL
 #define RQ_DEFAULT_MAX_STATES       20000LL
 #define RQ_DEFAULT_MAX_CSV_ROWS     1000000000LL
 #define RQ_DEFAULT_MAX_CSV_COLS     4096LL

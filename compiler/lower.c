@@ -97,6 +97,30 @@ static double *pz(pool *pl, size_t r, size_t c)
     return pany(pl, r * c * sizeof(double));
 }
 
+/* Free one temporary early (the lowering of a large network holds a few n²
+ * matrices at a time, not all of them); NULL is a no-op. */
+static void pdrop(pool *pl, void *v)
+{
+    if (!v) return;
+    for (size_t i = pl->n; i-- > 0;)
+        if (pl->p[i] == v) {
+            rq_free(v);
+            pl->p[i] = pl->p[--pl->n];
+            return;
+        }
+}
+
+/* Hand a temporary over to the caller, who then frees it. */
+static void *pdetach(pool *pl, void *v)
+{
+    for (size_t i = pl->n; i-- > 0;)
+        if (pl->p[i] == v) {
+            pl->p[i] = pl->p[--pl->n];
+            return v;
+        }
+    return NULL;
+}
+
 static void pool_free(pool *pl)
 {
     for (size_t i = 0; i < pl->n; i++) rq_free(pl->p[i]);
@@ -201,6 +225,8 @@ static rq_lower_why split_psd(pool *pl, const double *S, size_t n, double tol, d
     }
     memcpy(P, posv, np * n * sizeof *P);
     memcpy(P + np * n, nullv, nn * n * sizeof *P);
+    pdrop(pl, posv);
+    pdrop(pl, nullv);
     *npos = np;
     return RQ_LOWER_OK;
 }
@@ -286,14 +312,46 @@ typedef struct lw {
     size_t nm, nd, ns, nr;  /* massive, damped, spring-only coordinates; nr = nm + nd */
     size_t nx, nu, nw, ny;  /* states, inputs (x_b, v_b, a_b), nx + nu, outputs */
     double *Mii, *Cii, *Kii, *P;         /* internal blocks; q = P^T x_i (ni-by-ni) */
+    size_t *perm;                        /* P a permutation: column k is e_perm[k]; else NULL */
     double *Mqq, *Cqq, *Kqq, *Mqb, *Cqb, *Kqb; /* P^T X_ii P and P^T X_ib */
     double *Rq, *Rb, *Krr, *Krb;         /* condensation of s; K' over (m, d) */
     double *A, *B, *Dx, *Du, *Vx, *Vu;   /* state space; q_d' and v_m' rows */
-    double *Gq[3], *Gx[3], *Gb[3];       /* displacement/velocity/acceleration maps */
+    double *Gq[3], *Gi[3], *Gb[3];       /* displacement/velocity/acceleration maps */
     double *Y;                           /* outputs over [x; u] (ny-by-nw) */
 } lw;
 
 static rq_lower_why solve_why(rq_la_err la) { return la == RQ_LA_NOMEM ? RQ_LOWER_NOMEM : RQ_LOWER_NUMERIC; }
+
+/* The permutation that P (n-by-n) is, column k = e_perm[k], or NULL when
+ * it is not one (a rotated singular block).  Products with a permutation
+ * are then gathers: the same numbers as the gemms, without their O(n³). */
+static size_t *find_perm(pool *pl, const double *P, size_t n)
+{
+    size_t *perm = pany(pl, one(n) * sizeof *perm);
+    unsigned char *seen = pany(pl, one(n));
+    if (!perm || !seen) return NULL;
+    for (size_t k = 0; k < n; k++) {
+        size_t hit = n;
+        for (size_t i = 0; i < n; i++) {
+            double v = RQ_IJ(P, n, i, k);
+            if (v == 0.0) continue;
+            if (v != 1.0 || hit != n || seen[i]) {
+                hit = n + 1;
+                break;
+            }
+            hit = i;
+        }
+        if (hit >= n) {
+            pdrop(pl, perm);
+            pdrop(pl, seen);
+            return NULL;
+        }
+        perm[k] = hit;
+        seen[hit] = 1;
+    }
+    pdrop(pl, seen);
+    return perm;
+}
 
 /* Step 1: the coordinates q = P^T x_i: massive (range of M_ii), damped
  * (range of C on the null space of M), spring-only (the rest). */
@@ -328,6 +386,12 @@ static rq_lower_why coordinates(lw *w)
     if (why) return why;
     memcpy(P, P1, nm * ni * sizeof *P);
     rq_la_gemm('N', 'N', ni, nN, nN, 1.0, QN, ni, P2, nN, 0.0, P + nm * ni, ni);
+    pdrop(pl, P1);
+    pdrop(pl, T);
+    pdrop(pl, CN);
+    pdrop(pl, P2);
+    w->perm = find_perm(pl, P, ni);
+    if (pl->oom) return RQ_LOWER_NOMEM;
     w->nm = nm;
     w->nd = nd;
     w->ns = nN - nd;
@@ -347,18 +411,34 @@ static rq_lower_why transform(lw *w)
     const double *P = w->P;
     double *Mqq = w->Mqq = pz(pl, ni, ni), *Cqq = w->Cqq = pz(pl, ni, ni), *Kqq = w->Kqq = pz(pl, ni, ni);
     double *Mqb = w->Mqb = pz(pl, ni, nb), *Cqb = w->Cqb = pz(pl, ni, nb), *Kqb = w->Kqb = pz(pl, ni, nb);
-    double *T = pz(pl, ni, ni);
+    double *T = w->perm ? NULL : pz(pl, ni, ni);
     double *Mib = sub(pl, w->net->M, n, alli, ni, allb, nb);
     double *Cib = sub(pl, w->net->C, n, alli, ni, allb, nb);
     double *Kib = sub(pl, w->net->K, n, alli, ni, allb, nb);
     if (pl->oom) return RQ_LOWER_NOMEM;
     const double *Xii[3] = {w->Mii, w->Cii, w->Kii}, *Xib[3] = {Mib, Cib, Kib};
     double *Xqq[3] = {Mqq, Cqq, Kqq}, *Xqb[3] = {Mqb, Cqb, Kqb};
+    const size_t *perm = w->perm;
     for (int k = 0; k < 3; k++) {
-        rq_la_gemm('N', 'N', ni, ni, ni, 1.0, Xii[k], ni, P, ni, 0.0, T, ni);
-        rq_la_gemm('T', 'N', ni, ni, ni, 1.0, P, ni, T, ni, 0.0, Xqq[k], ni);
-        rq_la_gemm('T', 'N', ni, nb, ni, 1.0, P, ni, Xib[k], ni, 0.0, Xqb[k], ni);
+        if (perm) { /* (P^T X P)_ij = X_perm[i],perm[j] */
+            for (size_t j = 0; j < ni; j++)
+                for (size_t i = 0; i < ni; i++) RQ_IJ(Xqq[k], ni, i, j) = RQ_IJ(Xii[k], ni, perm[i], perm[j]);
+            for (size_t j = 0; j < nb; j++)
+                for (size_t i = 0; i < ni; i++) RQ_IJ(Xqb[k], ni, i, j) = RQ_IJ(Xib[k], ni, perm[i], j);
+        } else {
+            rq_la_gemm('N', 'N', ni, ni, ni, 1.0, Xii[k], ni, P, ni, 0.0, T, ni);
+            rq_la_gemm('T', 'N', ni, ni, ni, 1.0, P, ni, T, ni, 0.0, Xqq[k], ni);
+            rq_la_gemm('T', 'N', ni, nb, ni, 1.0, P, ni, Xib[k], ni, 0.0, Xqb[k], ni);
+        }
     }
+    pdrop(pl, T);
+    pdrop(pl, Mib);
+    pdrop(pl, Cib);
+    pdrop(pl, Kib);
+    pdrop(pl, w->Mii);
+    pdrop(pl, w->Cii);
+    pdrop(pl, w->Kii);
+    w->Mii = w->Cii = w->Kii = NULL;
     return RQ_LOWER_OK;
 }
 
@@ -396,6 +476,9 @@ static rq_lower_why condense(lw *w)
         rq_la_gemm('N', 'N', nr, nr, ns, 1.0, Kqq + nr * ni, ni, Rq, ns, 1.0, Krr, nr);
         rq_la_gemm('N', 'N', nr, nb, ns, 1.0, Kqq + nr * ni, ni, Rb, ns, 1.0, Krb, nr);
     }
+    pdrop(pl, Kss);
+    pdrop(pl, w->Kqq);
+    w->Kqq = NULL;
     return RQ_LOWER_OK;
 }
 
@@ -410,6 +493,7 @@ static rq_lower_why damped_rows(lw *w)
     for (size_t j = 0; j < nd; j++)
         for (size_t i = 0; i < nd; i++) RQ_IJ(Cdd, nd, i, j) = RQ_IJ(Cqq, ni, nm + i, nm + j);
     rq_lower_why why = lu_or(&w->Ld, nd, Cdd, &w->la, RQ_LA_RCOND_MIN);
+    pdrop(&w->pl, Cdd);
     if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_DAMPING;
     if (why) return why;
     for (size_t i = 0; i < nd; i++) {
@@ -440,6 +524,9 @@ static rq_lower_why massive_rows(lw *w)
     for (size_t j = 0; j < nm; j++)
         for (size_t i = 0; i < nm; i++) RQ_IJ(Mmm, nm, i, j) = RQ_IJ(Mqq, ni, i, j);
     rq_lower_why why = lu_or(&w->Lm, nm, Mmm, &w->la, RQ_LA_RCOND_MIN);
+    pdrop(&w->pl, Mmm);
+    pdrop(&w->pl, w->Mqq);
+    w->Mqq = NULL;
     if (why == RQ_LOWER_UNHELD) why = RQ_LOWER_MASS;
     if (why) return why;
     for (size_t i = 0; i < nm; i++) {
@@ -491,18 +578,17 @@ static rq_lower_why state_space(lw *w)
 }
 
 /* Displacement, velocity and acceleration of every DOF as maps of [x; u]:
- * Gq[r] for the q coordinates (ni-by-nw), Gb[r] for the ports, Gx[r] for
- * the DOFs (ports copy Gb, internal DOFs are P Gq). */
+ * Gq[r] for the q coordinates (ni-by-nw), Gb[r] for the ports, Gi[r] for
+ * the internal DOFs (P Gq; with P a permutation, Gq itself read through
+ * perm: row perm^-1[k] is internal DOF k). */
 static rq_lower_why kinematics(lw *w)
 {
-    const size_t n = w->n, nb = w->nb, ni = w->ni, nm = w->nm, nd = w->nd, ns = w->ns, nr = w->nr;
+    const size_t nb = w->nb, ni = w->ni, nm = w->nm, nd = w->nd, ns = w->ns, nr = w->nr;
     const size_t nx = w->nx, nu = w->nu, nw = w->nw;
-    const size_t *allb = w->net->bidx, *alli = w->net->iidx;
     pool *pl = &w->pl;
-    double **Gq = w->Gq, **Gx = w->Gx, **Gb = w->Gb;
+    double **Gq = w->Gq, **Gb = w->Gb;
     for (int r = 0; r < 3; r++) {
         Gq[r] = pz(pl, ni, nw);
-        Gx[r] = pz(pl, n, nw);
         Gb[r] = pz(pl, nb, nw);
     }
     if (pl->oom) return RQ_LOWER_NOMEM;
@@ -528,16 +614,33 @@ static rq_lower_why kinematics(lw *w)
             rq_la_gemm('N', 'N', ns, nw, nr, 1.0, w->Rq, ns, Gq[r], ni, 0.0, Gq[r] + nr, ni);
             rq_la_gemm('N', 'N', ns, nw, nb, 1.0, w->Rb, ns, Gb[r], nb, 1.0, Gq[r] + nr, ni);
         }
-    double *Gi = pz(pl, ni, nw);
-    if (pl->oom) return RQ_LOWER_NOMEM;
+    pdrop(pl, w->Vx);
+    pdrop(pl, w->Dx);
+    w->Vx = w->Dx = NULL;
     for (int r = 0; r < 3; r++) {
-        rq_la_gemm('N', 'N', ni, nw, ni, 1.0, w->P, ni, Gq[r], ni, 0.0, Gi, ni);
-        for (size_t j = 0; j < nw; j++) {
-            for (size_t k = 0; k < nb; k++) RQ_IJ(Gx[r], n, allb[k], j) = RQ_IJ(Gb[r], nb, k, j);
-            for (size_t k = 0; k < ni; k++) RQ_IJ(Gx[r], n, alli[k], j) = RQ_IJ(Gi, ni, k, j);
+        if (w->perm) {
+            w->Gi[r] = Gq[r];
+            continue;
         }
+        w->Gi[r] = pz(pl, ni, nw);
+        if (pl->oom) return RQ_LOWER_NOMEM;
+        rq_la_gemm('N', 'N', ni, nw, ni, 1.0, w->P, ni, Gq[r], ni, 0.0, w->Gi[r], ni);
+        pdrop(pl, Gq[r]);
+        Gq[r] = NULL;
     }
     return RQ_LOWER_OK;
+}
+
+/* The map of order r of every DOF, Gx (n-by-nw): port rows from Gb[r],
+ * internal rows from Gi[r]. */
+static void dof_map(const lw *w, int r, double *Gx)
+{
+    const size_t n = w->n, nb = w->nb, ni = w->ni, nw = w->nw;
+    const size_t *allb = w->net->bidx, *alli = w->net->iidx, *perm = w->perm;
+    for (size_t j = 0; j < nw; j++) {
+        for (size_t k = 0; k < nb; k++) RQ_IJ(Gx, n, allb[k], j) = RQ_IJ(w->Gb[r], nb, k, j);
+        for (size_t k = 0; k < ni; k++) RQ_IJ(Gx, n, alli[perm ? perm[k] : k], j) = RQ_IJ(w->Gi[r], ni, k, j);
+    }
 }
 
 /* The port forces F_b = M_b: acc + C_b: vel + K_b: disp and the declared
@@ -551,21 +654,25 @@ static rq_lower_why outputs(lw *w)
     double *F = pz(pl, nb, nw);
     double *Xb = pz(pl, nb, n);
     double *Y = w->Y = pz(pl, ny, nw);
+    double *Gx = pz(pl, n, nw); /* one order at a time */
     if (pl->oom) return RQ_LOWER_NOMEM;
     const double *Xall[3] = {net->K, net->C, net->M};
     for (int r = 0; r < 3; r++) {
+        dof_map(w, r, Gx);
         for (size_t j = 0; j < n; j++)
             for (size_t k = 0; k < nb; k++) RQ_IJ(Xb, nb, k, j) = RQ_IJ(Xall[r], n, allb[k], j);
-        rq_la_gemm('N', 'N', nb, nw, n, 1.0, Xb, nb, w->Gx[r], n, 1.0, F, nb);
+        rq_la_gemm('N', 'N', nb, nw, n, 1.0, Xb, nb, Gx, n, 1.0, F, nb);
+        for (size_t o = 0; o < ny; o++)
+            if (net->out_q[o] != RQ_Q_FORCE && (int)net->out_q[o] == r)
+                for (size_t j = 0; j < nw; j++) RQ_IJ(Y, ny, o, j) = RQ_IJ(Gx, n, net->out_dof[o], j);
     }
+    pdrop(pl, Gx);
     for (size_t o = 0; o < ny; o++) {
         size_t d = net->out_dof[o];
         if (net->out_q[o] == RQ_Q_FORCE) {
             size_t k = 0;
             while (k < nb && allb[k] != d) k++;
             for (size_t j = 0; j < nw; j++) RQ_IJ(Y, ny, o, j) = RQ_IJ(F, nb, k, j);
-        } else {
-            for (size_t j = 0; j < nw; j++) RQ_IJ(Y, ny, o, j) = RQ_IJ(w->Gx[net->out_q[o]], n, d, j);
         }
     }
     return RQ_LOWER_OK;
@@ -589,7 +696,8 @@ static rq_lower_why commit(lw *w)
     }
     net->nx = nx;
     net->nu = nuk;
-    net->A = rq_calloc(one(nx * nx), sizeof(double));
+    net->A = pdetach(&w->pl, w->A); /* the state matrix is the network's */
+    w->A = NULL;
     net->B = rq_calloc(one(nx * nuk), sizeof(double));
     net->Cy = rq_calloc(one(ny * nx), sizeof(double));
     net->Dy = rq_calloc(one(ny * nuk), sizeof(double));
@@ -600,7 +708,6 @@ static rq_lower_why commit(lw *w)
     if (!net->A || !net->B || !net->Cy || !net->Dy || !net->input_name || !net->in_port || !net->in_order ||
         !net->state_name)
         return RQ_LOWER_NOMEM;
-    memcpy(net->A, w->A, nx * nx * sizeof(double));
     for (size_t j = 0; j < nx; j++)
         for (size_t o = 0; o < ny; o++) RQ_IJ(net->Cy, ny, o, j) = RQ_IJ(Y, ny, o, j);
     static const char *const order_name[3] = {"displacement", "velocity", "acceleration"};
@@ -658,6 +765,85 @@ static rq_lower_why state_names(lw *w)
     return RQ_LOWER_OK;
 }
 
+/* |S - S^T| small against |S|: a condensed stiffness without circulatory
+ * terms (the condensation leaves rounding in the symmetry). */
+static int is_symmetric(const double *S, size_t n)
+{
+    double tol = 1e-13 * maxabs(S, n, n, n);
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = j + 1; i < n; i++)
+            if (fabs(RQ_IJ(S, n, i, j) - RQ_IJ(S, n, j, i)) > tol) return 0;
+    return 1;
+}
+
+/* Unit null vectors of the scaled S (n-by-n, destroyed), mapped back by the
+ * scaling sc, into *N (n-by-g): the singular values <= RQ_NET_NULL_SV_REL
+ * of the largest, by the SVD (any S). */
+static rq_lower_why null_svd(lw *w, double *S, const double *sc, double *sv, double **Np, size_t *gp)
+{
+    const size_t nr = w->nr;
+    pool *pl = &w->pl;
+    double *Vt = pz(pl, nr, nr), *N = *Np = pz(pl, nr, nr);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    if ((w->la = rq_la_svd(nr, nr, S, nr, sv, Vt)) != RQ_LA_OK) return solve_why(w->la);
+    size_t g = 0;
+    for (size_t k = 0; k < nr; k++) {
+        if (sv[k] > RQ_NET_NULL_SV_REL * sv[0] && sv[0] > 0.0) continue;
+        double nrm = 0.0;
+        for (size_t i = 0; i < nr; i++) {
+            double v = sc[i] * RQ_IJ(Vt, nr, k, i);
+            RQ_IJ(N, nr, i, g) = v;
+            nrm += v * v;
+        }
+        nrm = sqrt(nrm);
+        for (size_t i = 0; i < nr; i++) RQ_IJ(N, nr, i, g) /= nrm;
+        g++;
+    }
+    *gp = g;
+    return RQ_LOWER_OK;
+}
+
+/* The same for a symmetric S, whose singular values are the magnitudes of
+ * its eigenvalues: all eigenvalues first (dsyevr without vectors), then
+ * the vectors of only the near-zero ones, which are consecutive in
+ * ascending order.  Several times cheaper than the SVD's n-by-n Vt, and
+ * the same count g; the null basis may differ by a rotation, which the
+ * rank of N^T C N does not see. */
+static rq_lower_why null_sym(lw *w, double *S, const double *sc, double **Np, size_t *gp)
+{
+    const size_t nr = w->nr;
+    pool *pl = &w->pl;
+    double *S2 = pz(pl, nr, nr), *ev = pz(pl, nr, 1);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    memcpy(S2, S, nr * nr * sizeof *S2);
+    if ((w->la = rq_la_syevr(nr, S2, nr, 0, 0, ev, NULL, 0)) != RQ_LA_OK) return solve_why(w->la);
+    double big = fabs(ev[0]) > fabs(ev[nr - 1]) ? fabs(ev[0]) : fabs(ev[nr - 1]);
+    size_t lo = nr, hi = 0;
+    for (size_t k = 0; k < nr; k++)
+        if (!(fabs(ev[k]) > RQ_NET_NULL_SV_REL * big && big > 0.0)) {
+            if (lo == nr) lo = k;
+            hi = k;
+        }
+    pdrop(pl, S2);
+    *gp = 0;
+    if (lo == nr) return RQ_LOWER_OK;
+    size_t g = hi - lo + 1;
+    double *N = *Np = pz(pl, nr, g);
+    if (pl->oom) return RQ_LOWER_NOMEM;
+    if ((w->la = rq_la_syevr(nr, S, nr, lo, hi, ev, N, nr)) != RQ_LA_OK) return solve_why(w->la);
+    for (size_t k = 0; k < g; k++) {
+        double nrm = 0.0;
+        for (size_t i = 0; i < nr; i++) {
+            RQ_IJ(N, nr, i, k) *= sc[i];
+            nrm += RQ_IJ(N, nr, i, k) * RQ_IJ(N, nr, i, k);
+        }
+        nrm = sqrt(nrm);
+        for (size_t i = 0; i < nr; i++) RQ_IJ(N, nr, i, k) /= nrm;
+    }
+    *gp = g;
+    return RQ_LOWER_OK;
+}
+
 /* Step 4: rigid-body modes = nullity g of the condensed static stiffness
  * Krr (Jacobi-scaled so that translations and rotations compare).  Each
  * null vector phi gives one zero pole when damped (phi' C phi > 0: a
@@ -673,7 +859,6 @@ static rq_lower_why rigid_modes(lw *w)
     if (!nr) return RQ_LOWER_OK;
     const double *Krr = w->Krr;
     double *S = pz(pl, nr, nr), *sv = pz(pl, nr, 1), *sc = pz(pl, nr, 1);
-    double *Vt = pz(pl, nr, nr), *N = pz(pl, nr, nr);
     if (pl->oom) return RQ_LOWER_NOMEM;
     for (size_t i = 0; i < nr; i++) {
         double d = fabs(RQ_IJ(Krr, nr, i, i));
@@ -681,20 +866,10 @@ static rq_lower_why rigid_modes(lw *w)
     }
     for (size_t j = 0; j < nr; j++)
         for (size_t i = 0; i < nr; i++) RQ_IJ(S, nr, i, j) = sc[i] * RQ_IJ(Krr, nr, i, j) * sc[j];
-    if ((w->la = rq_la_svd(nr, nr, S, nr, sv, Vt)) != RQ_LA_OK) return solve_why(w->la);
     size_t g = 0;
-    for (size_t k = 0; k < nr; k++) {
-        if (sv[k] > RQ_NET_NULL_SV_REL * sv[0] && sv[0] > 0.0) continue;
-        double nrm = 0.0;
-        for (size_t i = 0; i < nr; i++) {
-            double v = sc[i] * RQ_IJ(Vt, nr, k, i);
-            RQ_IJ(N, nr, i, g) = v;
-            nrm += v * v;
-        }
-        nrm = sqrt(nrm);
-        for (size_t i = 0; i < nr; i++) RQ_IJ(N, nr, i, g) /= nrm;
-        g++;
-    }
+    double *N = NULL;
+    rq_lower_why why = is_symmetric(S, nr) ? null_sym(w, S, sc, &N, &g) : null_svd(w, S, sc, sv, &N, &g);
+    if (why) return why;
     net->nrigid = g;
     size_t rank = 0;
     if (g) {

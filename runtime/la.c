@@ -260,6 +260,44 @@ rq_la_err rq_la_syev(size_t n, double *A, size_t lda, double *w)
     return info_err(info, RQ_LA_NOCONV);
 }
 
+rq_la_err rq_la_syevr(size_t n, double *A, size_t lda, size_t il, size_t iu, double *w, double *Z,
+                      size_t ldz)
+{
+    int vec = Z != NULL;
+    if (!fits(n) || (n && lda < n) || (vec && (il > iu || iu >= n || ldz < n))) return RQ_LA_BADARG;
+    if (n == 0) return RQ_LA_OK;
+    if (!all_finite(n, n, A, lda)) return RQ_LA_NOCONV;
+    char jobz = vec ? 'V' : 'N', range = vec ? 'I' : 'A';
+    lapack_int m = 0, liw = 0, ilo = li(il + 1), ihi = li(vec ? iu + 1 : n);
+    double q, dummy = 0.0;
+    lapack_int *isuppz = rq_malloc_array(2 * n, sizeof *isuppz);
+    if (!isuppz) return RQ_LA_NOMEM;
+    /* abstol 0: LAPACK's default, which dstemr refines to high relative accuracy */
+    lapack_int info = LAPACKE_dsyevr_work(LAPACK_COL_MAJOR, jobz, range, 'L', li(n), A, li(lda), 0.0, 0.0,
+                                          ilo, ihi, 0.0, &m, w, vec ? Z : &dummy, vec ? li(ldz) : 1,
+                                          isuppz, &q, -1, &liw, -1);
+    rq_la_err err = info_err(info, RQ_LA_NOCONV);
+    if (err == RQ_LA_OK) {
+        size_t lwork = (size_t)q, liwork = (size_t)liw;
+        if (lwork < 26 * n) lwork = 26 * n;
+        if (liwork < 10 * n) liwork = 10 * n;
+        double *work = rq_malloc_array(lwork, sizeof *work);
+        lapack_int *iwork = rq_malloc_array(liwork, sizeof *iwork);
+        if (!work || !iwork) err = RQ_LA_NOMEM;
+        else {
+            info = LAPACKE_dsyevr_work(LAPACK_COL_MAJOR, jobz, range, 'L', li(n), A, li(lda), 0.0, 0.0, ilo,
+                                       ihi, 0.0, &m, w, vec ? Z : &dummy, vec ? li(ldz) : 1, isuppz, work,
+                                       li(lwork), iwork, li(liwork));
+            err = info_err(info, RQ_LA_NOCONV);
+            if (err == RQ_LA_OK && (size_t)m != (vec ? iu - il + 1 : n)) err = RQ_LA_NOCONV;
+        }
+        rq_free(work);
+        rq_free(iwork);
+    }
+    rq_free(isuppz);
+    return err;
+}
+
 rq_la_err rq_la_svals(size_t m, size_t n, const double *A, size_t lda, double *s)
 {
     if (!fits(m) || !fits(n) || (m && lda < m)) return RQ_LA_BADARG;

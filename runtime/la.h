@@ -85,6 +85,15 @@ rq_la_err rq_la_eig(size_t n, const double *A, size_t lda, double *wr, double *w
  * orthonormal eigenvectors as columns and w the eigenvalues, ascending. */
 rq_la_err rq_la_syev(size_t n, double *A, size_t lda, double *w);
 
+/* Symmetric eigenproblem by relatively robust representations (dsyevr;
+ * Dhillon & Parlett 2004), lower triangle used, A destroyed.  With Z NULL:
+ * all n eigenvalues in w, ascending, no vectors (O(n³) only for the
+ * tridiagonal reduction, 4/3 n³).  With Z: the eigenvalues il..iu
+ * (0-based, ascending order, inclusive) in w[0..iu-il] and their
+ * orthonormal eigenvectors in the columns of Z (n-by-(iu-il+1), ld ldz). */
+rq_la_err rq_la_syevr(size_t n, double *A, size_t lda, size_t il, size_t iu, double *w, double *Z,
+                      size_t ldz);
+
 /* Singular values (descending) of the m-by-n matrix A (dgesvd, A copied);
  * s has min(m, n) entries. */
 rq_la_err rq_la_svals(size_t m, size_t n, const double *A, size_t lda, double *s);

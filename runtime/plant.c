@@ -141,11 +141,19 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
     }
     /* The frequencies run on threads of their own (the BLAS should run
      * single-threaded: rq_blas_set_threads in rideq.h says why). */
+    /* a failed evaluation may stop before it writes every estimate: the
+     * ones it did not reach stay NaN and are skipped (valgrind saw them read
+     * uninitialised for a load at 1e308 Hz) */
+    for (size_t k = 0; k < nw; k++) rc[k] = NAN;
     st = rq_frf_eval_many(plan, nw, omega, G, ld, nthreads, rc);
+    int first = 1;
     for (size_t k = 0; k < nw; k++) {
-        if (rcond_min && (k == 0 || rc[k] < *rcond_min)) *rcond_min = rc[k];
+        if (isnan(rc[k])) continue;
+        if (rcond_min && (first || rc[k] < *rcond_min)) *rcond_min = rc[k];
+        first = 0;
         if (st != RQ_OK && bad && rc[k] < RQ_FRF_RCOND_MIN) *bad = k;
     }
+    if (first && rcond_min) *rcond_min = 0.0; /* nothing evaluated */
     rq_free(rc);
     if (st != RQ_OK) goto done;
     if (p->form == RQ_PLANT_SS)
