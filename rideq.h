@@ -48,6 +48,25 @@ extern "C" {
 #define RIDEQ_VERSION "0.1.0"
 #define RIDEQ_VERSION_NUMBER (RIDEQ_VERSION_MAJOR * 10000 + RIDEQ_VERSION_MINOR * 100 + RIDEQ_VERSION_PATCH)
 
+/* The range of the numbers rideq evaluates, beyond which a value is refused
+ * with a message naming it rather than carried into arithmetic that would
+ * overflow or lose every digit (docs/robustness.md, "Extreme values"):
+ *   RQ_FREQ_MAX_HZ      frequencies (harmonics, frequency grids): 1 MHz, far
+ *                       above the validity of any structural-dynamics model;
+ *                       at 1e154 Hz the square of the angular frequency
+ *                       overflows
+ *   RQ_LOAD_MAX         the amplitude of a vibratory load, N or N m: the
+ *                       squares and fourth powers of the accelerations
+ *                       behind the ISO rating stay finite
+ *   RQ_PHASE_MAX_DEG    |phase| of a load: reduced to one turn it keeps at
+ *                       least ten digits
+ *   RQ_EXPOSURE_MAX_S   the exposure of a rating: 1e9 s (32 years); ISO
+ *                       2631-1 rates daily exposures */
+#define RQ_FREQ_MAX_HZ 1e6
+#define RQ_LOAD_MAX 1e12
+#define RQ_PHASE_MAX_DEG 1e6
+#define RQ_EXPOSURE_MAX_S 1e9
+
 /* Status codes shared by every call that can fail. */
 typedef enum rq_status {
     RQ_OK = 0,

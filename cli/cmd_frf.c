@@ -256,6 +256,10 @@ int rq_cmd_frf(int argc, char **argv)
         if (!(f[k] > 0.0)) {
             rq_cli_usage_error(usage, "frequencies must be positive, got %g", f[k]);
             goto out;
+        } else if (!(f[k] <= RQ_FREQ_MAX_HZ)) {
+            rq_cli_usage_error(usage, "a frequency of %g Hz is beyond %g Hz, the highest frequency rideq evaluates",
+                               f[k], RQ_FREQ_MAX_HZ);
+            goto out;
         }
 
     rq_session *s = rq_session_new();

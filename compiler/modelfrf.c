@@ -155,6 +155,13 @@ static rq_status model_frf(rq_session *s, const char *path, const char *config, 
         rc = RQ_ERR_INPUT;
         goto done;
     }
+    for (size_t k = 0; k < nf; k++)
+        if (!(f_hz[k] > 0) || !(f_hz[k] <= RQ_FREQ_MAX_HZ)) {
+            snprintf(err, errlen, "a frequency of %.17g Hz is outside (0, %g] Hz, the frequencies rideq evaluates",
+                     f_hz[k], RQ_FREQ_MAX_HZ);
+            rc = RQ_ERR_INPUT;
+            goto done;
+        }
     for (size_t k = 0; k < nf; k++) w[k] = 2 * M_PI * f_hz[k];
     if (!st) {
         /* the plant alone: every output per unit force at each drive */

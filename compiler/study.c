@@ -60,6 +60,12 @@ static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
         if (!(rh->f_hz > 0)) {
             rq_error(s, fn->span, "range", "a harmonic frequency must be positive, got %.17g Hz", rh->f_hz);
             bad++;
+        } else if (!(rh->f_hz <= RQ_FREQ_MAX_HZ)) {
+            rq_error(s, fn->span, "range",
+                     "a harmonic frequency of %.17g Hz is beyond %g Hz, the highest frequency rideq evaluates "
+                     "(no structural model holds there)",
+                     rh->f_hz, RQ_FREQ_MAX_HZ);
+            bad++;
         }
         for (size_t j = 0; j < i; j++)
             if (st->h[j].f_hz == rh->f_hz) {
@@ -86,6 +92,21 @@ static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
                 pn = rq_map_get(fp->val, "phase");
             }
             if (rq_eval(s, ld->scope, an, &amp) != 0 || (pn && rq_eval(s, ld->scope, pn, &ph) != 0)) {
+                bad++;
+                continue;
+            }
+            if (!(fabs(amp) <= RQ_LOAD_MAX)) {
+                rq_error(s, an->span, "range",
+                         "a load amplitude of %.17g is beyond %g (N or N m): the squares of the accelerations "
+                         "it causes would overflow the ISO rating",
+                         amp, RQ_LOAD_MAX);
+                bad++;
+                continue;
+            }
+            if (!(fabs(ph) <= RQ_PHASE_MAX_DEG)) {
+                rq_error(s, pn->span, "range",
+                         "a phase of %.17g degrees is beyond %g: reduced to one turn it would keep no digits",
+                         ph, RQ_PHASE_MAX_DEG);
                 bad++;
                 continue;
             }
@@ -444,8 +465,9 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     if (pu) rq_iso_purpose_parse(pu->text, &st->rating.purpose);
     if (ex) {
         if (rq_eval(s, sd->scope, ex, &st->rating.exposure_s) != 0) goto fail;
-        if (!(st->rating.exposure_s > 0)) {
-            rq_error(s, ex->span, "range", "exposure must be a positive time in seconds, got %.17g", st->rating.exposure_s);
+        if (!(st->rating.exposure_s > 0) || !(st->rating.exposure_s <= RQ_EXPOSURE_MAX_S)) {
+            rq_error(s, ex->span, "range", "exposure must be a positive time in seconds up to %g (32 years), got %.17g",
+                     RQ_EXPOSURE_MAX_S, st->rating.exposure_s);
             goto fail;
         }
     }

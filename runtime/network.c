@@ -275,7 +275,7 @@ rq_status rq_network_frf(const rq_network *net, size_t drive, size_t nf, const d
     for (size_t i = 0; i < ni; i++) ipos[net->iidx[i]] = i;
     st = RQ_OK;
     for (size_t f = 0; f < nf; f++) {
-        if (!(freq_hz[f] > 0.0) || !isfinite(freq_hz[f])) {
+        if (!(freq_hz[f] > 0.0) || !(freq_hz[f] <= RQ_FREQ_MAX_HZ)) {
             st = RQ_ERR_INPUT;
             if (fail_index) *fail_index = f;
             goto out;
