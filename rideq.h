@@ -684,6 +684,8 @@ typedef struct rq_iso_rate_request {
     double exposure_s;        /* 0: the measured duration */
     rq_iso_health_zone health;
     rq_iso_rater_opts rater;
+    int allow_low_rate;       /* 1: a rate at which a digital weighting is outside
+                                 the ISO 8041-1 tolerance is a warning, not an error */
     /* Called about every 2^16 rows with rows read and the fraction of the
      * file read (negative when unknown); NULL for none. */
     void (*progress)(void *ctx, unsigned long long rows, double fraction);

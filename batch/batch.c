@@ -704,6 +704,19 @@ static rq_status batch_load(rq_session *s, const char *path, rq_batch **out)
     const rq_node *pop_params = pop ? rq_map_get(pop, "params") : NULL;
     const rq_node *vars = opt ? rq_map_get(opt, "variables") : NULL, *over = opt ? rq_map_get(opt, "over") : NULL;
     const rq_node *over_m = over ? (rq_map_get(over, "grid") ? rq_map_get(over, "grid") : rq_map_get(over, "list")) : NULL;
+    /* a grid crosses its values and a list pairs them: one section cannot
+     * be both, and taking one would drop the other's points unseen */
+    const rq_node *sect[2] = {sw, over};
+    for (int i = 0; i < 2; i++)
+        if (sect[i] && rq_map_get(sect[i], "grid") && rq_map_get(sect[i], "list")) {
+            const rq_node *at = rq_map_get(sect[i], "list");
+            for (size_t k = 0; k < sect[i]->n; k++)
+                if (!strcmp(sect[i]->pairs[k].key->text, "list")) at = sect[i]->pairs[k].key;
+            rq_diag *d = rq_error(s, at->span, "batch", "%s has both grid: and list:; give one",
+                                  i ? "optimize.over" : "the sweep");
+            rq_diag_note(s, d, "grid: runs every combination of its values, list: runs its rows of values in step");
+            goto fail;
+        }
     const rq_node *maps[6] = {sw_grid, sw_list, lhs_params, pop_params, vars, over_m};
     for (int i = 0; i < 6; i++) cap += maps[i] ? maps[i]->n : 0;
     const rq_node **keys = rq_salloc(s, cap * sizeof *keys);

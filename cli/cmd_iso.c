@@ -27,7 +27,7 @@ static const char usage_rate[] =
     "                      [--location seat|backrest|feet|head]\n"
     "                      [--purpose comfort|health|perception|sickness] [--exposure T]\n"
     "                      [--tau S] [--settle S] [--health-b1 LO,HI] [--health-b2 LO,HI] [--json]\n"
-    "                      [--limit csv-rows=N] [--limit csv-cols=N]";
+    "                      [--allow-low-rate] [--limit csv-rows=N] [--limit csv-cols=N]";
 static const char usage_iso[] = "usage: rideq iso weights|rate [OPTIONS]  ('rideq iso weights --help')";
 
 /* ---- helpers ------------------------------------------------------------ */
@@ -439,7 +439,7 @@ static void print_text(const char *path, const rq_iso_report *rep)
     if (rep->has_perception)
         printf("perception: k peak %.5g m/s^2, %s (median threshold %.3g m/s^2 peak)\n", rep->perception_peak,
                rep->perceptible ? "perceptible" : "below the median threshold", RQ_ISO_PERCEPTION_PEAK);
-    for (int i = 0; i < rep->nwarnings; i++) printf("warning: %s\n", rep->warnings[i]);
+    for (int i = 0; i < rep->nwarnings; i++) fprintf(stderr, "rideq: warning: %s\n", rep->warnings[i]);
 }
 
 static int cmd_rate(int argc, char **argv)
@@ -467,7 +467,9 @@ static int cmd_rate(int argc, char **argv)
                    "column named t, time or time_s.  FILE '-' reads standard input.\n"
                    "--exposure takes s, min or h (2h); --tau is the running r.m.s. time (1 s);\n"
                    "--settle ignores the first S seconds of filter output; --health-b1/--health-b2\n"
-                   "replace the caution-zone bounds (defaults 0.43,0.86 m/s^2 at 8 h and 8.5,17).\n\n%s",
+                   "replace the caution-zone bounds (defaults 0.43,0.86 m/s^2 at 8 h and 8.5,17).\n"
+                   "A rate at which a digital weighting is outside the ISO 8041-1 tolerance is an\n"
+                   "error; --allow-low-rate rates the data anyway (with a warning on stderr).\n\n%s",
                    u, rq_cli_limits_help);
             return 0;
         }
@@ -476,6 +478,8 @@ static int cmd_rate(int argc, char **argv)
 #define NEEDVAL(name) is_opt(a, name)
         if (strcmp(a, "--json") == 0) {
             json = 1;
+        } else if (strcmp(a, "--allow-low-rate") == 0) {
+            req.allow_low_rate = 1;
         } else if (NEEDVAL("--fs")) {
             if (!OPT("--fs")) return 2;
             fs_text = v;

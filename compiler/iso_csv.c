@@ -24,6 +24,7 @@
 
 #include "front.h"
 #include "iso_internal.h"
+#include "matread.h"
 
 #define READ_CHUNK (1u << 20)
 #define MAX_LINE (16u << 20)
@@ -50,10 +51,13 @@ typedef struct reader {
     size_t cap, len, pos;
     int eof, error;
     unsigned long long bytes;
+    size_t nul_col; /* 1-based column of the NUL byte (error 4) */
 } reader;
 
 /* Next line without its newline (and '\r'), NUL-terminated in the buffer;
- * NULL at the end or on error (r->error: 1 read error, 2 line too long). */
+ * NULL at the end or on error (r->error: 1 read error, 2 line too long,
+ * 3 out of memory, 4 a NUL byte in the line, which no text holds: a field
+ * would otherwise end at it unseen). */
 static char *next_line(reader *r, size_t *n)
 {
     for (;;) {
@@ -61,6 +65,12 @@ static char *next_line(reader *r, size_t *n)
         char *nl = memchr(start, '\n', r->len - r->pos);
         if (nl || (r->eof && r->pos < r->len)) {
             size_t l = nl ? (size_t)(nl - start) : r->len - r->pos;
+            const char *z = memchr(start, '\0', l);
+            if (z) {
+                r->error = 4;
+                r->nul_col = (size_t)(z - start) + 1;
+                return NULL;
+            }
             start[l] = '\0'; /* the buffer keeps one spare byte */
             r->pos += nl ? l + 1 : l;
             if (l && start[l - 1] == '\r') start[--l] = '\0';
@@ -604,6 +614,46 @@ static int finish(ctx *c, const rq_iso_rate_request *req, rq_iso_rater *r)
     return 0;
 }
 
+/* Highest sampling rate the digital weightings are designed for: past it
+ * the bilinear transform's coefficients lose the band (Hz). */
+#define FS_MAX 1e8
+
+/* The rater's digital weightings against ISO 8041-1 at this rate: a rate at
+ * which one is outside the tolerance (the band reaching past fs/2) is an
+ * error unless req->allow_low_rate, when finish() has reported it as a
+ * warning. */
+static int check_rate(ctx *c, const rq_iso_rate_request *req, rq_iso_rater *r, double fs, int from_time)
+{
+    if (req->allow_low_rate) return 0;
+    for (size_t i = 0; i < c->nch; i++) {
+        const rq_iso_filter *f = rq_iso_rater_filter(r, i);
+        if (!f) continue;
+        rq_iso_accuracy acc;
+        rq_iso_filter_accuracy(f, &acc);
+        if (acc.within_tolerance) continue;
+        rq_session_report(c->s,
+                          "sampling rate %.6g Hz%s is too low for %s: the digital weighting deviates by %+.3g %% "
+                          "at %.4g Hz, outside the ISO 8041-1 tolerance (+12 %%/-11 %%)%s; "
+                          "--allow-low-rate rates it anyway",
+                          fs, from_time ? " (from the time column)" : "", rq_iso_weighting_name(c->ch_w[i]),
+                          100 * acc.max_deviation, acc.at_hz,
+                          acc.band_truncated ? ", its band reaches past fs/2" : "");
+        return -1;
+    }
+    return 0;
+}
+
+/* The message of a rate the rater refused. */
+static void bad_rate(rq_session *s, double fs, int from_time)
+{
+    const char *src = from_time ? " (from the time column)" : "";
+    if (fs > FS_MAX)
+        rq_session_report(s, "sampling rate %.17g Hz%s is beyond the %.6g Hz the digital weightings are designed for",
+                          fs, src, FS_MAX);
+    else
+        rq_session_report(s, "sampling rate %.17g Hz%s is too low for the weightings in use", fs, src);
+}
+
 rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_request *req, rq_iso_report *rep)
 {
     memset(rep, 0, sizeof *rep);
@@ -612,11 +662,19 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
     rep->purpose = req->purpose;
     if (!valid_request(s, req)) return RQ_ERR_INPUT;
     int is_stdin = strcmp(path, "-") == 0;
-    FILE *fp = is_stdin ? stdin : fopen(path, "rb");
-    if (!fp) {
-        const char *f = rq_sstrdup(s, path);
-        rq_error(s, (rq_span){{f, 0, 0}, {f, 0, 0}}, "io", "cannot open file: %s", strerror(errno));
-        return RQ_ERR_INPUT;
+    /* A named file must be a regular file (a FIFO would block the open, a
+     * device or a directory is not data); standard input ("-") is the one
+     * way to stream.  The file is read in constant memory, so its size is
+     * bounded by csv-rows rather than file-bytes. */
+    FILE *fp = stdin;
+    if (!is_stdin) {
+        char msg[200];
+        rq_status ost = rq_file_open(path, 0, &fp, msg, sizeof msg, NULL);
+        if (ost != RQ_OK) {
+            const char *f = rq_sstrdup(s, path);
+            rq_error(s, (rq_span){{f, 0, 0}, {f, 0, 0}}, ost == RQ_ERR_IO ? "io" : "not-regular", "%s", msg);
+            return RQ_ERR_INPUT;
+        }
     }
     double total_bytes = -1.0;
     struct stat sb;
@@ -625,7 +683,7 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
 
     rq_status st = RQ_ERR_INPUT;
     ctx *c = rq_calloc(1, sizeof *c);
-    reader rd = {fp, rq_malloc(READ_CHUNK), READ_CHUNK, 0, 0, 0, 0, 0};
+    reader rd = {fp, rq_malloc(READ_CHUNK), READ_CHUNK, 0, 0, 0, 0, 0, 0};
     field *fl = NULL;
     double *frames = NULL, *pre = NULL;
     unsigned long long *pre_line = NULL;
@@ -688,10 +746,9 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
         }
     } else {
         rep->fs_hz = fs;
-        st = rq_iso_rater_new(c->nch, c->ch_w, fs, &req->rater, &r);
+        st = fs > FS_MAX ? RQ_ERR_INPUT : rq_iso_rater_new(c->nch, c->ch_w, fs, &req->rater, &r);
         if (st != RQ_OK) {
-            if (st == RQ_ERR_INPUT)
-                rq_session_report(s, "sampling rate %.17g Hz is too low for the weightings in use", fs);
+            if (st == RQ_ERR_INPUT) bad_rate(s, fs, 0);
             goto done;
         }
         st = RQ_ERR_INPUT;
@@ -789,11 +846,9 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
             fs = 1.0 / dt;
             rep->fs_hz = fs;
             rep->fs_from_time = 1;
-            st = rq_iso_rater_new(c->nch, c->ch_w, fs, &req->rater, &r);
+            st = fs > FS_MAX ? RQ_ERR_INPUT : rq_iso_rater_new(c->nch, c->ch_w, fs, &req->rater, &r);
             if (st != RQ_OK) {
-                if (st == RQ_ERR_INPUT)
-                    rq_session_report(s, "sampling rate %.17g Hz (from the time column) is too low for the "
-                                         "weightings in use", fs);
+                if (st == RQ_ERR_INPUT) bad_rate(s, fs, 1);
                 goto done;
             }
             st = RQ_ERR_INPUT;
@@ -827,6 +882,9 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
     }
     if (req->progress) req->progress(req->progress_ctx, rows, 1.0);
     st = finish(c, req, r) ? RQ_ERR_NUMERIC : RQ_OK;
+    /* after the data, so that an error in it or an overflow is the one
+     * reported */
+    if (st == RQ_OK && check_rate(c, req, r, rep->fs_hz, rep->fs_from_time)) st = RQ_ERR_INPUT;
     goto done;
 
 read_error:
@@ -834,6 +892,8 @@ read_error:
         rq_error(s, at(c, lineno + 1, 1), "csv-line", "line longer than %u bytes", MAX_LINE);
     else if (rd.error == 3)
         st = RQ_ERR_NOMEM;
+    else if (rd.error == 4)
+        rq_error(s, at(c, lineno + 1, rd.nul_col), "csv-nul", "NUL byte in the line: a text file holds none");
     else
         rq_error(s, (rq_span){{c->file, 0, 0}, {c->file, 0, 0}}, "io", "cannot read file: %s", strerror(errno));
 done:

@@ -25,6 +25,7 @@
 #include <yaml.h>
 
 #include "front.h"
+#include "matread.h"
 
 /* ---- helpers on the tree ------------------------------------------------ */
 
@@ -342,6 +343,13 @@ static int on_scalar(builder *b, yaml_event_t *ev)
                  std ? "!!" : "", std ? tag + strlen(pre) : tag);
         return -1;
     }
+    /* libyaml gives the length: an escaped NUL ("a\0b") is inside it, and
+     * every later use of the text as a C string would cut it there */
+    if (len && memchr(ev->data.scalar.value, '\0', len)) {
+        rq_error(b->s, sp, "nul-in-string",
+                 "NUL character (\\0) in a scalar: names, paths and values cannot hold one");
+        return -1;
+    }
     rq_node *n = new_node(b, RQ_STR, sp);
     if (!n) return -1;
     n->text = rq_sstrndup(b->s, (const char *)ev->data.scalar.value, len);
@@ -617,9 +625,11 @@ rq_node *rq_load_file(rq_session *s, const char *path_in)
 {
     const char *path = rq_sstrdup(s, path_in);
     if (!path) return NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        rq_error(s, (rq_span){{path, 0, 0}, {path, 0, 0}}, "io", "cannot open file: %s", strerror(errno));
+    FILE *f;
+    char msg[200];
+    rq_status st = rq_file_open(path, 0, &f, msg, sizeof msg, NULL);
+    if (st != RQ_OK) {
+        rq_error(s, (rq_span){{path, 0, 0}, {path, 0, 0}}, st == RQ_ERR_IO ? "io" : "not-regular", "%s", msg);
         return NULL;
     }
     long long limit = s->limit[RQ_LIMIT_FILE_BYTES];

@@ -21,8 +21,10 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
 
@@ -60,14 +62,66 @@ static int size_ok(size_t rows, size_t cols, size_t limit)
     return cols == 0 || rows <= lim / cols;
 }
 
-static rq_status open_file(const char *path, FILE **f, rq_read_err *err)
+static const char *file_type(mode_t m)
 {
-    *f = fopen(path, "r");
-    if (!*f) {
-        set_err(err, 0, 0, "cannot open '%s': %s", path, strerror(errno));
+    if (S_ISDIR(m)) return "a directory";
+    if (S_ISFIFO(m)) return "a FIFO";
+    if (S_ISCHR(m)) return "a character device";
+    if (S_ISBLK(m)) return "a block device";
+    if (S_ISSOCK(m)) return "a socket";
+    return "not a regular file";
+}
+
+rq_status rq_file_open(const char *path, long long max_bytes, FILE **f, char *msg, size_t cap, int *over)
+{
+    *f = NULL;
+    if (over) *over = 0;
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) {
+        snprintf(msg, cap, "cannot open file: %s", strerror(errno));
+        return RQ_ERR_IO;
+    }
+    struct stat sb;
+    if (fstat(fd, &sb) != 0) {
+        snprintf(msg, cap, "cannot open file: %s", strerror(errno));
+        close(fd);
+        return RQ_ERR_IO;
+    }
+    if (!S_ISREG(sb.st_mode)) {
+        snprintf(msg, cap, "expected a regular file, got %s", file_type(sb.st_mode));
+        close(fd);
+        return RQ_ERR_INPUT;
+    }
+    if (max_bytes > 0 && (long long)sb.st_size > max_bytes) {
+        snprintf(msg, cap, "file of %lld bytes exceeds the limit of %lld bytes (the limit 'file-bytes')",
+                 (long long)sb.st_size, max_bytes);
+        if (over) *over = 1;
+        close(fd);
+        return RQ_ERR_INPUT;
+    }
+    int fl = fcntl(fd, F_GETFL);
+    if (fl == -1 || fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) == -1 || !(*f = fdopen(fd, "rb"))) {
+        snprintf(msg, cap, "cannot open file: %s", strerror(errno));
+        close(fd);
         return RQ_ERR_IO;
     }
     return RQ_OK;
+}
+
+static long long bytes_of(long long max_bytes) { return max_bytes > 0 ? max_bytes : RQ_READ_MAX_BYTES; }
+
+static rq_status open_file(const char *path, long long max_bytes, FILE **f, rq_read_err *err)
+{
+    char msg[200];
+    int over = 0;
+    rq_status st = rq_file_open(path, bytes_of(max_bytes), f, msg, sizeof msg, &over);
+    static const char io[] = "cannot open file";
+    if (st == RQ_ERR_IO && !strncmp(msg, io, sizeof io - 1))
+        set_err(err, 0, 0, "cannot open '%s'%s", path, msg + sizeof io - 1);
+    else if (st != RQ_OK)
+        set_err(err, 0, 0, "'%s': %s", path, msg);
+    if (err) err->over_limit = over ? 2 : 0;
+    return st;
 }
 
 /* ---- line reading and tokens ------------------------------------------------------ */
@@ -78,21 +132,71 @@ typedef struct reader {
     size_t cap;
     size_t len;  /* of the current line, without the newline */
     long line;   /* 1-based number of the current line */
+    long long bytes, max_bytes; /* read so far; the file-bytes limit */
     int ioerr;
+    int bad;     /* a line too long, a NUL byte or the file grew past max_bytes: err is set */
+    rq_read_err *err;
 } reader;
 
-/* Next line into r->buf (newline and a trailing CR removed); 0 at the end. */
+/* Next line into r->buf (newline and a trailing CR removed); 0 at the end,
+ * on a read error (r->ioerr) and on a line that cannot be a line of a text
+ * file (r->bad, with the error set): a NUL byte, more than RQ_READ_MAX_LINE
+ * bytes, or more bytes than the file-bytes limit in all.  The line is read
+ * with a bound, so /dev/zero or a file without newlines costs no more than
+ * the limit. */
 static int next_line(reader *r)
 {
-    errno = 0;
-    ssize_t n = getline(&r->buf, &r->cap, r->f);
-    if (n < 0) {
-        if (ferror(r->f)) r->ioerr = errno ? errno : EIO;
-        return 0;
+    size_t k = 0;
+    int c = EOF, any = 0;
+    for (;;) {
+        c = getc(r->f);
+        if (c == EOF || c == '\n') break;
+        any = 1;
+        if (++r->bytes > r->max_bytes) {
+            set_err(r->err, r->line + 1, 1, "file exceeds the limit of %lld bytes (the limit 'file-bytes')",
+                    r->max_bytes);
+            if (r->err) r->err->over_limit = 2;
+            r->bad = 1;
+            return 0;
+        }
+        if (c == '\0') {
+            set_err(r->err, r->line + 1, (long)k + 1, "NUL byte in the line: a text file holds none");
+            r->bad = 1;
+            return 0;
+        }
+        if (k >= RQ_READ_MAX_LINE) {
+            set_err(r->err, r->line + 1, 1, "line longer than %zu bytes", RQ_READ_MAX_LINE);
+            r->bad = 1;
+            return 0;
+        }
+        if (k + 2 > r->cap) {
+            size_t nc = r->cap ? 2 * r->cap : 256;
+            char *nb = realloc(r->buf, nc);
+            if (!nb) {
+                set_err(r->err, r->line + 1, 0, "out of memory for a line");
+                r->bad = 1;
+                return 0;
+            }
+            r->buf = nb;
+            r->cap = nc;
+        }
+        r->buf[k++] = (char)c;
+    }
+    if (c == EOF) {
+        if (ferror(r->f)) {
+            r->ioerr = errno ? errno : EIO;
+            return 0;
+        }
+        if (!any) return 0;
+    } else r->bytes++;
+    if (!r->buf) { /* an empty first line */
+        if (!(r->buf = malloc(r->cap = 256))) {
+            set_err(r->err, r->line + 1, 0, "out of memory for a line");
+            r->bad = 1;
+            return 0;
+        }
     }
     r->line++;
-    size_t k = (size_t)n;
-    if (k && r->buf[k - 1] == '\n') k--;
     if (k && r->buf[k - 1] == '\r') k--;
     r->buf[k] = '\0';
     r->len = k;
@@ -190,13 +294,16 @@ static int next_value(reader *r, size_t *pos, size_t *start, size_t *len, int *h
     }
 }
 
-rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_read_err *err)
+rq_status rq_matrix_read_mtx(const char *path, size_t limit, long long max_bytes, rq_matrix *out,
+                             rq_read_err *err)
 {
     memset(out, 0, sizeof *out);
     clear_err(err);
     reader r;
     memset(&r, 0, sizeof r);
-    rq_status st = open_file(path, &r.f, err);
+    r.err = err;
+    r.max_bytes = bytes_of(max_bytes);
+    rq_status st = open_file(path, max_bytes, &r.f, err);
     if (st != RQ_OK) return st;
     st = RQ_ERR_INPUT;
     double *v = NULL;
@@ -206,7 +313,7 @@ rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_
     /* %%MatrixMarket matrix <format> <field> <symmetry> */
     if (!next_line(&r) || strncmp(r.buf, "%%MatrixMarket", 14) != 0 ||
         (r.buf[14] && !blank(r.buf[14]))) {
-        if (r.ioerr) goto ioerr;
+        if (r.ioerr || r.bad) goto ioerr;
         set_err(err, 1, 1, "expected a '%%%%MatrixMarket' header line");
         goto fail;
     }
@@ -273,7 +380,7 @@ rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_
 
     /* size line: rows cols [entries] */
     if (!data_line(&r)) {
-        if (r.ioerr) goto ioerr;
+        if (r.ioerr || r.bad) goto ioerr;
         set_err(err, r.line ? r.line : 1, (long)r.len + 1,
                 dense ? "missing the size line 'rows cols'"
                       : "missing the size line 'rows cols entries'");
@@ -326,7 +433,7 @@ rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_
         pos = 0;
         for (; got < want; got++) {
             if (!next_value(&r, &pos, &ts, &tl, &have)) {
-                if (r.ioerr) goto ioerr;
+                if (r.ioerr || r.bad) goto ioerr;
                 set_err(err, r.line, (long)r.len + 1, "expected %zu values, found %zu", want, got);
                 goto fail;
             }
@@ -353,7 +460,7 @@ rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_
     } else {
         for (size_t k = 0; k < nnz; k++) {
             if (!data_line(&r)) {
-                if (r.ioerr) goto ioerr;
+                if (r.ioerr || r.bad) goto ioerr;
                 set_err(err, r.line, (long)r.len + 1, "expected %zu entries, found %zu", nnz, k);
                 goto fail;
             }
@@ -422,7 +529,7 @@ rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_
             goto fail;
         }
     }
-    if (r.ioerr) goto ioerr;
+    if (r.ioerr || r.bad) goto ioerr;
     out->rows = M;
     out->cols = N;
     out->v = v;
@@ -430,6 +537,7 @@ rq_status rq_matrix_read_mtx(const char *path, size_t limit, rq_matrix *out, rq_
     fclose(r.f);
     return RQ_OK;
 ioerr:
+    if (r.bad) goto fail; /* the reader has set the error */
     st = RQ_ERR_IO;
     set_err(err, 0, 0, "read error on '%s': %s", path, strerror(r.ioerr));
 fail:
@@ -441,13 +549,16 @@ fail:
 
 /* ---- CSV ------------------------------------------------------------------------------- */
 
-rq_status rq_matrix_read_csv(const char *path, size_t limit, rq_matrix *out, rq_read_err *err)
+rq_status rq_matrix_read_csv(const char *path, size_t limit, long long max_bytes, rq_matrix *out,
+                             rq_read_err *err)
 {
     memset(out, 0, sizeof *out);
     clear_err(err);
     reader r;
     memset(&r, 0, sizeof r);
-    rq_status st = open_file(path, &r.f, err);
+    r.err = err;
+    r.max_bytes = bytes_of(max_bytes);
+    rq_status st = open_file(path, max_bytes, &r.f, err);
     if (st != RQ_OK) return st;
     st = RQ_ERR_INPUT;
     double *rowmaj = NULL, *v = NULL;
@@ -518,6 +629,7 @@ rq_status rq_matrix_read_csv(const char *path, size_t limit, rq_matrix *out, rq_
         }
         rows++;
     }
+    if (r.bad) goto fail;
     if (r.ioerr) {
         st = RQ_ERR_IO;
         set_err(err, 0, 0, "read error on '%s': %s", path, strerror(r.ioerr));
@@ -602,29 +714,108 @@ static void list_vars(mat_t *mat, char *buf, size_t cap)
     if (count == 0) snprintf(buf, cap, "none");
 }
 
-rq_status rq_matrix_read_mat(const char *path, const char *var, size_t limit, rq_matrix *out,
-                             rq_read_err *err)
+/* Entries of a variable from its header: the product of its dimensions;
+ * SIZE_MAX when it overflows. */
+static size_t entries_of(const matvar_t *mv)
+{
+    size_t n = 1;
+    for (int k = 0; k < mv->rank; k++) {
+        size_t d = mv->dims[k];
+        if (d && n > SIZE_MAX / d) return SIZE_MAX;
+        n *= d;
+    }
+    return mv->rank > 0 ? n : 0;
+}
+
+/* The M x N values v of variable var into *out when every one is finite
+ * (RQ_OK: *out owns v); otherwise RQ_ERR_INPUT naming the first that is
+ * not, and v stays the caller's. */
+static rq_status give(double *v, size_t M, size_t N, const char *var, rq_matrix *out, rq_read_err *err)
+{
+    for (size_t k = 0; k < M * N; k++)
+        if (!isfinite(v[k])) {
+            set_err(err, 0, 0, "variable '%s': non-finite entry at (%zu, %zu)", var, k % M + 1, k / M + 1);
+            return RQ_ERR_INPUT;
+        }
+    out->rows = M;
+    out->cols = N;
+    out->v = v;
+    return RQ_OK;
+}
+
+/* A dense numeric variable read straight into the result (converted to
+ * double by libmatio), so that a compressed variable is inflated once into
+ * storage already checked against the limit instead of into libmatio's
+ * copy and then ours.  Takes ownership of mv and mat (closes both). */
+static rq_status read_dense(mat_t *mat, matvar_t *mv, const char *var, const char *path, rq_matrix *out,
+                            rq_read_err *err)
+{
+    rq_status st = RQ_ERR_INPUT;
+    size_t M = mv->dims[0], N = mv->dims[1];
+    double *v = NULL;
+    if (M * N > 0) {
+        if (!(v = rq_calloc(M * N, sizeof *v))) {
+            st = RQ_ERR_NOMEM;
+            set_err(err, 0, 0, "out of memory for a %zu x %zu matrix", M, N);
+            goto done;
+        }
+        int start[2] = {0, 0}, stride[2] = {1, 1}, edge[2];
+        if (M > INT32_MAX || N > INT32_MAX) {
+            set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix is too large to read", var, M, N);
+            goto done;
+        }
+        edge[0] = (int)M;
+        edge[1] = (int)N;
+        mv->class_type = MAT_C_DOUBLE; /* the class of the output: libmatio converts */
+        rq_mat_last_message()[0] = '\0';
+        if (Mat_VarReadData(mat, mv, v, start, stride, edge) != 0) {
+            set_err(err, 0, 0, "cannot read variable '%s' from '%s'%s%s", var, path,
+                    rq_mat_last_message()[0] ? ": " : "", rq_mat_last_message());
+            goto done;
+        }
+    }
+    st = give(v, M, N, var, out, err);
+    if (st == RQ_OK) v = NULL;
+done:
+    rq_free(v);
+    Mat_VarFree(mv);
+    Mat_Close(mat);
+    return st;
+}
+
+rq_status rq_matrix_read_mat(const char *path, const char *var, size_t limit, long long max_bytes,
+                             rq_matrix *out, rq_read_err *err)
 {
     memset(out, 0, sizeof *out);
     clear_err(err);
     rq_mat_quiet();
-    FILE *probe = fopen(path, "rb");
-    if (!probe) {
-        set_err(err, 0, 0, "cannot open '%s': %s", path, strerror(errno));
-        return RQ_ERR_IO;
+    /* The same checks as the text readers (a regular file within the
+     * file-bytes limit), on a descriptor held open while libmatio opens the
+     * path, so that it reads the file that was checked unless it is replaced
+     * in between (libmatio opens by name). */
+    FILE *probe;
+    rq_status st = open_file(path, max_bytes, &probe, err);
+    if (st != RQ_OK) return st;
+    struct stat sb;
+    if (fstat(fileno(probe), &sb) == 0 && sb.st_size < 128) {
+        set_err(err, 0, 0, "'%s' is not a MAT-file (v5 or v7.3): %s", path,
+                sb.st_size == 0 ? "the file is empty" : "shorter than a MAT-file header (128 bytes)");
+        fclose(probe);
+        return RQ_ERR_INPUT;
     }
-    fclose(probe);
     rq_mat_last_message()[0] = '\0';
     mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
+    fclose(probe);
     if (!mat) {
         set_err(err, 0, 0, "'%s' is not a MAT-file (v5 or v7.3)%s%s", path,
                 rq_mat_last_message()[0] ? ": " : "", rq_mat_last_message());
         return RQ_ERR_INPUT;
     }
-    rq_status st = RQ_ERR_INPUT;
+    st = RQ_ERR_INPUT;
     double *v = NULL;
-    /* Look at the header first, so that a variable too large is refused
-     * before matio reads its data. */
+    /* Look at the header first, so that a variable too large, of the wrong
+     * class or rank is refused before matio reads (and, for a compressed
+     * variable, inflates) its data. */
     matvar_t *mv = Mat_VarReadInfo(mat, var);
     if (!mv) {
         char names[200];
@@ -632,12 +823,28 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, size_t limit, rq
         set_err(err, 0, 0, "no variable '%s' in '%s' (variables: %s)", var, path, names);
         goto done;
     }
-    if (mv->rank == 2 && !size_ok(mv->dims[0], mv->dims[1], limit)) {
+    if (mv->rank != 2) {
+        set_err(err, 0, 0, "variable '%s' has %d dimensions, expected a 2-d matrix", var, mv->rank);
+        goto done;
+    }
+    if (entries_of(mv) > lim_of(limit)) {
         set_err(err, 0, 0, "variable '%s': a %zu x %zu matrix exceeds the limit of %zu entries" RAISE,
                 var, mv->dims[0], mv->dims[1], lim_of(limit));
         if (err) err->over_limit = 1;
         goto done;
     }
+    if (mv->isComplex) {
+        set_err(err, 0, 0, "variable '%s' is complex: plant matrices are real", var);
+        goto done;
+    }
+    if (!(mv->class_type >= MAT_C_DOUBLE && mv->class_type <= MAT_C_UINT64) &&
+        mv->class_type != MAT_C_SPARSE && mv->class_type != MAT_C_EMPTY) {
+        set_err(err, 0, 0, "variable '%s' is %s, expected a real numeric matrix", var,
+                class_name(mv->class_type));
+        goto done;
+    }
+    if (mv->class_type >= MAT_C_DOUBLE && mv->class_type <= MAT_C_UINT64)
+        return read_dense(mat, mv, var, path, out, err);
     Mat_VarFree(mv);
     if (!(mv = Mat_VarRead(mat, var))) {
         set_err(err, 0, 0, "cannot read variable '%s' from '%s'%s%s", var, path,
@@ -694,17 +901,8 @@ rq_status rq_matrix_read_mat(const char *path, const char *var, size_t limit, rq
                 class_name(mv->class_type));
         goto done;
     }
-    for (size_t k = 0; k < M * N; k++)
-        if (!isfinite(v[k])) {
-            set_err(err, 0, 0, "variable '%s': non-finite entry at (%zu, %zu)", var, k % M + 1,
-                    k / M + 1);
-            goto done;
-        }
-    out->rows = M;
-    out->cols = N;
-    out->v = v;
-    v = NULL;
-    st = RQ_OK;
+    st = give(v, M, N, var, out, err);
+    if (st == RQ_OK) v = NULL;
 done:
     rq_free(v);
     if (mv) Mat_VarFree(mv);

@@ -38,6 +38,15 @@ static size_t mat_limit(const rq_session *s)
     return v > 0 ? (size_t)v : 0;
 }
 
+/* The session's file-bytes limit, for the readers. */
+static long long file_limit(const rq_session *s) { return rq_session_limit(s, RQ_LIMIT_FILE_BYTES); }
+
+/* The limit a reader's error names, if any. */
+static void read_limit(rq_diag *d, const rq_read_err *e)
+{
+    if (e->over_limit) rq_diag_limit(d, e->over_limit == 2 ? RQ_LIMIT_FILE_BYTES : RQ_LIMIT_MATRIX_ENTRIES);
+}
+
 static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const char *what, rq_matrix *m)
 {
     memset(m, 0, sizeof *m);
@@ -63,8 +72,8 @@ static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const
     rq_read_err e = {0, 0, "", 0};
     size_t len = strlen(path);
     int rc;
-    if (len > 4 && !strcmp(path + len - 4, ".mtx")) rc = rq_matrix_read_mtx(path, mat_limit(s), m, &e);
-    else if (len > 4 && !strcmp(path + len - 4, ".csv")) rc = rq_matrix_read_csv(path, mat_limit(s), m, &e);
+    if (len > 4 && !strcmp(path + len - 4, ".mtx")) rc = rq_matrix_read_mtx(path, mat_limit(s), file_limit(s), m, &e);
+    else if (len > 4 && !strcmp(path + len - 4, ".csv")) rc = rq_matrix_read_csv(path, mat_limit(s), file_limit(s), m, &e);
     else {
         rq_error(s, n->span, "file-kind", "%s: expected a .mtx or .csv file (or a MAT-file through 'mat:'), got '%s'",
                  what, n->text);
@@ -76,10 +85,10 @@ static int read_matrix(rq_session *s, const rq_doc *doc, const rq_node *n, const
             rq_span sp = {{path, e.line, e.col > 0 ? e.col : 1}, {path, e.line, (e.col > 0 ? e.col : 1) + 1}};
             rq_diag *d = rq_error(s, sp, "matrix", "%s", e.msg);
             rq_diag_context(s, d, n->span, "while reading matrix %s", what);
-            if (e.over_limit) rq_diag_limit(d, RQ_LIMIT_MATRIX_ENTRIES);
+            read_limit(d, &e);
         } else {
             rq_diag *d = rq_error(s, n->span, "matrix", "%s: %s", what, e.msg);
-            if (e.over_limit) rq_diag_limit(d, RQ_LIMIT_MATRIX_ENTRIES);
+            read_limit(d, &e);
         }
         return -1;
     }
@@ -129,10 +138,10 @@ int rq_plant_ss_read(rq_session *s, const rq_doc *doc, const rq_node *src, rq_ma
         for (int k = 0; k < 4; k++) {
             const rq_node *vn = rq_map_get(vars, names[k]);
             rq_read_err e = {0, 0, "", 0};
-            if (rq_matrix_read_mat(path, vn ? vn->text : names[k], mat_limit(s), &m[k], &e) != 0) {
+            if (rq_matrix_read_mat(path, vn ? vn->text : names[k], mat_limit(s), file_limit(s), &m[k], &e) != 0) {
                 if (k == 3 && !vn && strstr(e.msg, "no variable")) continue; /* D optional */
                 rq_diag *d = rq_error(s, (vn ? vn : mat)->span, "matrix", "%s", e.msg);
-                if (e.over_limit) rq_diag_limit(d, RQ_LIMIT_MATRIX_ENTRIES);
+                read_limit(d, &e);
                 return -1;
             }
         }

@@ -264,8 +264,19 @@ static double primary(ectx *e)
         errno = 0;
         double v = strtod(e->p, &end);
         /* strtod accepts hex and "inf"; only plain decimals are numbers here */
+        /* digits, at most one decimal point, digits: a second point makes
+         * the whole token an error rather than two numbers read as one */
         const char *q = e->p;
-        while ((*q >= '0' && *q <= '9') || *q == '.') q++;
+        while (*q >= '0' && *q <= '9') q++;
+        if (*q == '.') q++;
+        while (*q >= '0' && *q <= '9') q++;
+        if (*q == '.') {
+            const char *t = q;
+            while (is_ident(*t) || *t == '.') t++;
+            eerr(e, start, (size_t)(t - start), "expr-number", "malformed number '%.*s': more than one decimal point",
+                 (int)(t - start > 60 ? 60 : t - start), start);
+            return 0;
+        }
         if (*q == 'e' || *q == 'E') {
             const char *r = q + 1;
             if (*r == '+' || *r == '-') r++;

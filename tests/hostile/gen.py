@@ -38,6 +38,12 @@ previous result).  Categories:
   limit      each --limit set low so the limit itself is hit
   csv        malformed measured data for `rideq iso rate`
   size       networks large enough to stress elaboration and lowering
+  special    FIFOs, /dev/zero, directories and a line without end as inputs
+             of every reader (issue 18)
+  bomb       compressed MAT-files whose variables inflate to gigabytes
+  nul        NUL bytes in YAML strings, Matrix Market, CSV matrices and data
+  dots       numbers with two decimal points
+  batch      a sweep with both grid: and list:
 
 Nothing here is committed: OUTDIR is a temporary or build/ directory.
 The same --seed gives the same files.
@@ -532,6 +538,109 @@ def sizes(g):
     g.cases[-1] = ("size", "check", os.path.join("tree", "diag", "h-size-sparse.yaml"))
 
 
+# ---- special files, bombs and exact lexers (issue 18) ---------------------------
+
+def mat_bomb(path, name, dims):
+    """A MAT v5 file holding one compressed double variable of zeros with
+    these dimensions: 10000 x 10000 is a 780 KB file that inflates to 800 MB."""
+    import struct
+    import zlib
+
+    def el(t, data):
+        return struct.pack("<II", t, len(data)) + data + b"\0" * ((-len(data)) % 8)
+    n = 1
+    for d in dims:
+        n *= d
+    head = el(6, struct.pack("<II", 6, 0)) + el(5, struct.pack("<%di" % len(dims), *dims)) + el(1, name.encode())
+    nbytes = 8 * n + ((-8 * n) % 8)
+    c = zlib.compressobj(9)
+    out = [c.compress(struct.pack("<II", 14, len(head) + 8 + nbytes) + head + struct.pack("<II", 9, 8 * n))]
+    chunk, left = b"\0" * (1 << 22), nbytes
+    while left:
+        k = min(left, len(chunk))
+        out.append(c.compress(chunk[:k]))
+        left -= k
+    out.append(c.flush())
+    z = b"".join(out)
+    hdr = b"MATLAB 5.0 MAT-file, rideq hostile test".ljust(116, b" ") + b"\0" * 8 + struct.pack("<H", 0x0100) + b"IM"
+    with open(path, "wb") as f:
+        f.write(hdr + struct.pack("<II", 15, len(z)) + z)
+
+
+def special(g):
+    d = os.path.join(g.tree, "diag")
+    plant = ("rideq: 1\nkind: plant\nname: p\nsource:\n  statespace:\n%s"
+             "inputs: [f]\noutputs: [d]\n")
+    mtx = "    A: %s\n    B: [[0], [1]]\n    C: [[1, 0]]\n"
+    os.mkfifo(os.path.join(d, "h-fifo.yaml"))
+    os.mkfifo(os.path.join(d, "h-fifo.mtx"))
+    os.mkfifo(os.path.join(d, "h-fifo.csv"))
+    os.symlink("/dev/zero", os.path.join(d, "h-zero.mtx"))
+    os.makedirs(os.path.join(d, "h-dir.mtx"))
+    g.add("special", "check", "diag/h-fifo.yaml", None)
+    g.expect(2, "tree/diag/h-fifo.yaml: error: expected a regular file, got a FIFO\n")
+    g.add("special", "check", "diag/h-use-fifo.yaml", HDR + "use: h-fifo.yaml\n")
+    g.expect(2, "tree/diag/h-fifo.yaml: error: expected a regular file, got a FIFO\n"
+                "tree/diag/h-use-fifo.yaml:3:6: note: while loading 'h-fifo.yaml'\n")
+    for name, what, kind in (("h-fifo.mtx", "A", "a FIFO"), ("h-zero.mtx", "A", "a character device"),
+                             ("h-dir.mtx", "A", "a directory"), ("h-fifo.csv", "A", "a FIFO")):
+        rel = "diag/h-plant-%s.yaml" % name.replace(".", "-")
+        g.add("special", "check", rel, plant % (mtx % name))
+        g.expect(2, "tree/%s:6:8: error: A: 'tree/diag/%s': expected a regular file, got %s\n"
+                    "    6 |     A: %s\n      |        ^%s\n" % (rel, name, kind, name, "~" * (len(name) - 1)))
+    for name, kind in (("h-fifo.mtx", "a FIFO"), ("h-dir.mtx", "a directory")):
+        rel = "diag/h-mat-%s.yaml" % name.replace(".", "-")
+        g.add("special", "check", rel, plant % ("    mat: %s\n" % name))
+        g.expect(2, "tree/%s:6:10: error: 'tree/diag/%s': expected a regular file, got %s\n"
+                    "    6 |     mat: %s\n      |          ^%s\n" % (rel, name, kind, name, "~" * (len(name) - 1)))
+    g.add("special", "rate", "diag/h-rate-fifo.csv", None, "--fs", "100")
+    g.expect(2, "tree/diag/h-rate-fifo.csv: error: expected a regular file, got a FIFO\n")
+    g.cases[-1] = ("special", "rate", "tree/diag/h-fifo.csv", "--fs", "100")
+    # a matrix of one line and no newline: bounded by the line limit
+    with open(os.path.join(d, "h-noline.mtx"), "wb") as f:
+        f.write(b"1" * ((16 << 20) + 10))
+    g.add("special", "check", "diag/h-plant-noline.yaml", plant % (mtx % "h-noline.mtx"))
+    g.expect(2, "tree/diag/h-noline.mtx:1:1: error: line longer than 16777216 bytes\n"
+                "tree/diag/h-plant-noline.yaml:6:8: note: while reading matrix A\n")
+    # decompression bombs: refused from the variable's header
+    mat_bomb(os.path.join(d, "h-bomb3.mat"), "A", [10000, 10000, 2])
+    g.add("bomb", "check", "diag/h-bomb-rank3.yaml", plant % "    mat: h-bomb3.mat\n")
+    g.expect(2, "tree/diag/h-bomb-rank3.yaml:6:10: error: variable 'A' has 3 dimensions, expected a 2-d matrix\n"
+                "    6 |     mat: h-bomb3.mat\n      |          ^~~~~~~~~~~\n")
+    mat_bomb(os.path.join(d, "h-bomb2.mat"), "A", [10000, 10000])
+    g.add("bomb", "check", "diag/h-bomb-limit.yaml", plant % "    mat: h-bomb2.mat\n",
+          "--limit", "matrix-entries=1000000")
+    g.expect(2, "tree/diag/h-bomb-limit.yaml:6:10: error: variable 'A': a 10000 x 10000 matrix exceeds the limit "
+                "of 1000000 entries (the limit 'matrix-entries')\n"
+                "    6 |     mat: h-bomb2.mat\n      |          ^~~~~~~~~~~\n"
+                "note: raise it with --limit matrix-entries=N\n")
+    # NUL bytes and double dots
+    with open(os.path.join(d, "h-nul.mtx"), "wb") as f:
+        f.write(b"%%MatrixMarket matrix array real general\n2 2\n0\n-10\0 00\n1\n0\n")
+    g.add("nul", "check", "diag/h-plant-nul.yaml", plant % (mtx % "h-nul.mtx"))
+    g.expect(2, "tree/diag/h-nul.mtx:4:4: error: NUL byte in the line: a text file holds none\n"
+                "tree/diag/h-plant-nul.yaml:6:8: note: while reading matrix A\n")
+    with open(os.path.join(d, "h-nul-m.csv"), "wb") as f:
+        f.write(b"0, 1\n-10\0, 0\n")
+    g.add("nul", "check", "diag/h-plant-nul-csv.yaml", plant % (mtx % "h-nul-m.csv"))
+    g.expect(2, "tree/diag/h-nul-m.csv:2:4: error: NUL byte in the line: a text file holds none\n"
+                "tree/diag/h-plant-nul-csv.yaml:6:8: note: while reading matrix A\n")
+    g.add("nul", "rate", "diag/h-nul-rate.csv", b"t,z\n0,1\n0.01,2\0\n")
+    g.expect(2, "tree/diag/h-nul-rate.csv:3:7: error: NUL byte in the line: a text file holds none\n")
+    g.add("nul", "check", "diag/h-nul-use.yaml", HDR + 'use: "a\\0b.yaml"\n')
+    g.add("nul", "check", "diag/h-nul-node.yaml",
+          HDR + 'ports: [p]\nnodes: {"b\\0x": {mass: 1}}\nelements: [{spring: [p, b], k: 1}]\n')
+    for k in ("1.5.5", "2.5.7*3", "1..5", "0.1.2e3"):
+        g.add("dots", "check", "diag/h-dots-%s.yaml" % k.replace("*", "x"),
+              HDR + 'ports: [p]\nnodes: {m: {mass: 1}}\nelements: [{spring: [p, m], k: "%s"}]\n' % k)
+    g.add("batch", "check", "h-grid-list.yaml",
+          "rideq: 1\nkind: study\nuse: helicopter/study.yaml\nname: x\nsweep:\n  grid:\n    study.m_msa: [5]\n"
+          "  list:\n    study.f_target: [24]\n  results: [\"msa:pi\"]\n")
+    g.expect(2, "tree/h-grid-list.yaml:8:3: error: the sweep has both grid: and list:; give one\n"
+                "    8 |   list:\n      |   ^~~~\n"
+                "note: grid: runs every combination of its values, list: runs its rows of values in step\n")
+
+
 def main(argv):
     if len(argv) < 2 or argv[1].startswith("-"):
         sys.stderr.write(__doc__)
@@ -558,6 +667,7 @@ def main(argv):
     limits(g)
     csvs(g)
     sizes(g)
+    special(g)
     g.write_manifest()
     with open(os.path.join(out, "manifest.tsv")) as f:
         print("%d cases in %s/manifest.tsv" % (sum(1 for _ in f), out))

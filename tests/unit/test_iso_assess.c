@@ -338,6 +338,15 @@ static void test_csv_errors(void **state)
     rq_iso_rate_request req;
     rq_iso_rate_request_init(&req);
     req.fs_hz = 100;
+    /* 100 Hz is too low for Wk and Wd: an error after the data (issue 18) */
+    {
+        rq_iso_report *rep = calloc(1, sizeof *rep);
+        outcome o = rate_text("z\n1\n2\n", &req, rep);
+        assert_int_equal(o.st, RQ_ERR_INPUT);
+        assert_non_null(strstr(o.msg, "sampling rate 100 Hz is too low for Wk"));
+        free(rep);
+    }
+    req.allow_low_rate = 1; /* the CSV errors below are what is tested */
     expect_error("x,y,z\n1,2,3\n1,abc,3\n", &req, 3, 3, "non-numeric value \"abc\" in column 'y'");
     expect_error("x,y,z\n1,2,3\n1,,3\n", &req, 3, 3, "missing value in column 'y'");
     expect_error("x, y , z\n1,2,3\n1, 2 ,  nan\n", &req, 3, 7, "non-finite value \"nan\" in column 'z'");

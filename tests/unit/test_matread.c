@@ -32,11 +32,11 @@ static size_t set_limit(size_t n)
 }
 static rq_status read_mtx(const char *path, rq_matrix *out, rq_read_err *err)
 {
-    return rq_matrix_read_mtx(path, test_limit, out, err);
+    return rq_matrix_read_mtx(path, test_limit, 0, out, err);
 }
 static rq_status read_csv(const char *path, rq_matrix *out, rq_read_err *err)
 {
-    return rq_matrix_read_csv(path, test_limit, out, err);
+    return rq_matrix_read_csv(path, test_limit, 0, out, err);
 }
 
 static char dir[64];
@@ -159,7 +159,7 @@ static void test_mat_roundtrip(void **state)
         for (int k = 2; k >= 0; k--) {
             rq_matrix r;
             rq_read_err e;
-            rq_status st = rq_matrix_read_mat(p, names[k], test_limit, &r, &e);
+            rq_status st = rq_matrix_read_mat(p, names[k], test_limit, 0, &r, &e);
             if (st != RQ_OK) print_error("%s\n", e.msg);
             assert_int_equal(st, RQ_OK);
             assert_int_equal(r.rows, m[k].rows);
@@ -170,7 +170,7 @@ static void test_mat_roundtrip(void **state)
         /* missing variable: the message lists what is there */
         rq_matrix r;
         rq_read_err e;
-        assert_int_equal(rq_matrix_read_mat(p, "K", test_limit, &r, &e), RQ_ERR_INPUT);
+        assert_int_equal(rq_matrix_read_mat(p, "K", test_limit, 0, &r, &e), RQ_ERR_INPUT);
         char want[400];
         snprintf(want, sizeof want, "no variable 'K' in '%s' (variables: A, B, Cmat_2)", p);
         assert_string_equal(e.msg, want);
@@ -213,32 +213,32 @@ static void mat_classes(int v73)
     Mat_Close(mat);
     rq_matrix m;
     rq_read_err e;
-    assert_int_equal(rq_matrix_read_mat(p, "I", test_limit, &m, &e), RQ_OK);
+    assert_int_equal(rq_matrix_read_mat(p, "I", test_limit, 0, &m, &e), RQ_OK);
     double wi[6] = {1, -2, 3, -4, 5, 2147483647.0};
     expect_matrix(&m, 2, 3, wi);
     rq_matrix_free(&m);
-    assert_int_equal(rq_matrix_read_mat(p, "F", test_limit, &m, &e), RQ_OK);
+    assert_int_equal(rq_matrix_read_mat(p, "F", test_limit, 0, &m, &e), RQ_OK);
     double wf[6] = {0.5, 1.25, -3.0, (double)1e-3f, 7.0, 8.0};
     expect_matrix(&m, 2, 3, wf);
     rq_matrix_free(&m);
-    assert_int_equal(rq_matrix_read_mat(p, "S", test_limit, &m, &e), RQ_OK);
+    assert_int_equal(rq_matrix_read_mat(p, "S", test_limit, 0, &m, &e), RQ_OK);
     double ws[9] = {4, 0, -1, 0, 2.5, 0, 7, 0, 0};
     expect_matrix(&m, 3, 3, ws);
     rq_matrix_free(&m);
-    assert_int_equal(rq_matrix_read_mat(p, "Z", test_limit, &m, &e), RQ_ERR_INPUT);
+    assert_int_equal(rq_matrix_read_mat(p, "Z", test_limit, 0, &m, &e), RQ_ERR_INPUT);
     assert_string_equal(e.msg, "variable 'Z' is complex: plant matrices are real");
-    assert_int_equal(rq_matrix_read_mat(p, "T", test_limit, &m, &e), RQ_ERR_INPUT);
+    assert_int_equal(rq_matrix_read_mat(p, "T", test_limit, 0, &m, &e), RQ_ERR_INPUT);
     assert_string_equal(e.msg, "variable 'T' has 3 dimensions, expected a 2-d matrix");
     size_t old = set_limit(5);
-    assert_int_equal(rq_matrix_read_mat(p, "I", test_limit, &m, &e), RQ_ERR_INPUT);
+    assert_int_equal(rq_matrix_read_mat(p, "I", test_limit, 0, &m, &e), RQ_ERR_INPUT);
     assert_string_equal(e.msg, "variable 'I': a 2 x 3 matrix exceeds the limit of 5 entries"
              " (the limit 'matrix-entries')");
     set_limit(old);
     /* not a MAT-file at all, and a missing file */
     const char *t = write_text("text.mat", "this is not a MAT-file\n");
-    assert_int_equal(rq_matrix_read_mat(t, "A", test_limit, &m, &e), RQ_ERR_INPUT);
+    assert_int_equal(rq_matrix_read_mat(t, "A", test_limit, 0, &m, &e), RQ_ERR_INPUT);
     assert_true(strncmp(e.msg, "'", 1) == 0 && strstr(e.msg, "is not a MAT-file (v5 or v7.3)"));
-    assert_int_equal(rq_matrix_read_mat(tpath("none.mat"), "A", test_limit, &m, &e), RQ_ERR_IO);
+    assert_int_equal(rq_matrix_read_mat(tpath("none.mat"), "A", test_limit, 0, &m, &e), RQ_ERR_IO);
     assert_true(strstr(e.msg, "cannot open") == e.msg);
 }
 
