@@ -113,6 +113,19 @@ static int write_vars(mat_t *mat, const rq_export_matrix *m, size_t nm,
     return 0;
 }
 
+/* The file as written must read back: rq_mat_verify over the matrices and
+ * the name lists (whose dimensions are checked). */
+static int verify(const char *tmp, const rq_export_matrix *m, size_t nm, const rq_export_names *names, size_t nn)
+{
+    rq_mat_expect *want = rq_malloc((nm + nn + 1) * sizeof *want);
+    if (!want) return -1;
+    for (size_t k = 0; k < nm; k++) want[k] = (rq_mat_expect){m[k].name, m[k].rows, m[k].cols, m[k].ld, m[k].v};
+    for (size_t k = 0; k < nn; k++) want[nm + k] = (rq_mat_expect){names[k].name, names[k].n, 1, 0, NULL};
+    int rc = rq_mat_verify(tmp, nm + nn, want);
+    rq_free(want);
+    return rc;
+}
+
 int rq_export_mat(const char *path, const rq_export_matrix *m, size_t nm,
                   const rq_export_names *names, size_t nn)
 {
@@ -134,6 +147,7 @@ int rq_export_mat(const char *path, const rq_export_matrix *m, size_t nm,
     } else if (errno) {
         e = errno;
     }
+    if (rc == 0 && verify(tmp, m, nm, names, nn) != 0) rc = -1, e = EIO;
     if (rc == 0) {
         int fd = open(tmp, O_RDONLY);
         if (fd < 0 || fsync(fd) != 0) rc = -1, e = errno;

@@ -10,6 +10,7 @@
 #include "mem.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <fcntl.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -70,6 +71,30 @@ static int mat_name_ok(const char *s)
     return k <= 63;
 }
 
+static int var_matches(mat_t *mat, const rq_mat_expect *w)
+{
+    matvar_t *v = Mat_VarRead(mat, w->name);
+    int ok = v && v->rank == 2 && v->dims[0] == w->rows && v->dims[1] == w->cols;
+    if (ok && w->v) {
+        ok = v->class_type == MAT_C_DOUBLE && v->isComplex == 0 && (w->rows * w->cols == 0 || v->data);
+        for (size_t j = 0; ok && j < w->cols; j++)
+            ok = memcmp((const double *)v->data + j * w->rows, w->v + j * w->ld, w->rows * sizeof(double)) == 0;
+    }
+    Mat_VarFree(v);
+    return ok;
+}
+
+int rq_mat_verify(const char *path, size_t n, const rq_mat_expect *want)
+{
+    rq_mat_quiet();
+    mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
+    int ok = mat != NULL;
+    for (size_t k = 0; ok && k < n; k++) ok = var_matches(mat, &want[k]);
+    if (mat) Mat_Close(mat);
+    if (!ok) errno = EIO;
+    return ok ? 0 : -1;
+}
+
 rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const *names,
                               const rq_matrix *mats, int v73)
 {
@@ -103,6 +128,12 @@ rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const 
         Mat_VarFree(mv);
     }
     if (Mat_Close(mat) != 0) ok = 0;
+    rq_mat_expect *want = ok ? rq_malloc((nvars + 1) * sizeof *want) : NULL;
+    if (ok && !want) ok = 0;
+    for (size_t k = 0; ok && k < nvars; k++)
+        want[k] = (rq_mat_expect){names[k], mats[k].rows, mats[k].cols, mats[k].rows, mats[k].v};
+    if (ok && rq_mat_verify(tmp, nvars, want) != 0) ok = 0;
+    rq_free(want);
     if (ok) { /* flush to disk before the rename makes it visible */
         int fd = open(tmp, O_RDONLY);
         if (fd < 0 || fsync(fd) != 0) ok = 0;

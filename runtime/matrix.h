@@ -29,6 +29,22 @@ rq_status rq_matrix_write_mtx(const char *path, const rq_matrix *m, const char *
 rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const *names,
                               const rq_matrix *mats, int v73);
 
+/* One variable a MAT-file must hold after it was written: v (leading
+ * dimension ld) is compared bit for bit; v == NULL checks only that the
+ * variable reads back with these dimensions (a cell array of names). */
+typedef struct rq_mat_expect {
+    const char *name;
+    size_t rows, cols, ld;
+    const double *v;
+} rq_mat_expect;
+
+/* Re-open the MAT-file at path and read every expected variable back:
+ * 0 when each is there with its dimensions and bytes, else -1 (errno EIO).
+ * libmatio's writers do not report every failed write (a full disk leaves a
+ * truncated v5 file whose Mat_VarWrite and Mat_Close returned 0), so the
+ * file is checked before it is renamed over a good one. */
+int rq_mat_verify(const char *path, size_t n, const rq_mat_expect *want);
+
 void rq_matrix_free(rq_matrix *m); /* frees m->v and empties *m; NULL is a no-op */
 
 /* matio reports through one global logger; rq_mat_quiet installs ours once
