@@ -130,6 +130,34 @@ RQ_API int rq_atomic_commit(rq_atomic *a);
 /* Drop the temporary (safe after a failed or no open). */
 RQ_API void rq_atomic_abort(rq_atomic *a);
 
+/* Refuse to write the output path `path` when it is empty, resolves to the
+ * filesystem root, or is (the same inode as) one of the ninputs files in
+ * inputs (the files a run read: rq_session_file).  A path that does not
+ * exist yet is resolved through its parent directory.  RQ_OK, or
+ * RQ_ERR_INPUT with a message in err naming the output, what it resolves
+ * to and the input. */
+RQ_API rq_status rq_output_check(const char *path, size_t ninputs, const char *const *inputs, char *err,
+                                 size_t errlen);
+
+/* A result directory written as one set (rideq run -o DIR): results,
+ * CSV, report and plots are written into a staging directory
+ * (DIR/.rideq-staging-PID) and made visible together by rq_outset_commit:
+ * the files are renamed into DIR, then DIR/.rideq-manifest (one line per
+ * file: name and size) is written last; the files the previous manifest
+ * listed that the new set has not are removed (nothing else in DIR is).
+ * While the files move no manifest is in DIR: a set is complete exactly
+ * when the manifest names it.  rq_outset_begin creates DIR, takes a
+ * non-blocking flock on DIR/.rideq-lock (NULL with errno EBUSY and a message
+ * when another writer holds it; the file is removed when the lock is
+ * released) and finishes or drops what a killed writer left.  rq_outset_dir is the staging directory to write into.  Commit and
+ * abort free the handle and release the lock; on failure and on abort the
+ * previous set stays as it was. */
+typedef struct rq_outset rq_outset;
+RQ_API rq_outset *rq_outset_begin(const char *dir, char *err, size_t errlen);
+RQ_API const char *rq_outset_dir(const rq_outset *o);
+RQ_API rq_status rq_outset_commit(rq_outset *o, char *err, size_t errlen);
+RQ_API void rq_outset_abort(rq_outset *o);
+
 /* ---- sessions and diagnostics ------------------------------------------ */
 
 /* A session owns everything one compilation reads: syntax trees, interned
@@ -170,6 +198,12 @@ RQ_API rq_status rq_session_set_limit(rq_session *s, rq_limit which, long long v
 RQ_API long long rq_session_limit(const rq_session *s, rq_limit which);
 /* Errors beyond this many are counted but not kept (the setting
  * "max-errors", default 20; n < 1 counts as 1). */
+/* The files the session has read (YAML documents and data files such as
+ * matrices), in no particular order: rq_session_file(s, i) for i below
+ * rq_session_file_count(s), borrowed until s is freed; NULL past the end.
+ * Commands check their outputs against them (rq_output_check). */
+RQ_API size_t rq_session_file_count(const rq_session *s);
+RQ_API const char *rq_session_file(const rq_session *s, size_t i);
 RQ_API void rq_session_set_max_errors(rq_session *s, int n);
 /* Errors and warnings reported on s since it was made, kept or not (an
  * out-of-memory counts as one error); rq_session_clear_diagnostics keeps

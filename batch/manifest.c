@@ -312,18 +312,19 @@ done:
 }
 
 /* sweep.csv and sweep.json (population.*, and unless report is 0 report.html
- * and plots/) from dir's manifest and the point files there. */
-int rq_batch_assemble(const char *dir, int report, rq_batch_report *rep, char *err, size_t errlen)
+ * and plots/) in into, from the manifest there and dir's point files. */
+int rq_batch_assemble(const char *dir, const char *into, int report, rq_batch_report *rep, char *err,
+                      size_t errlen)
 {
     rq_manifest m;
-    if (rq_manifest_read(dir, &m, err, errlen) != 0) {
+    if (rq_manifest_read(into, &m, err, errlen) != 0) {
         rq_manifest_clear(&m);
         return -1;
     }
     const rq_batch *b = &m.b;
     rq_pt_record *rec = rq_calloc(b->npoints + 1, sizeof *rec);
     char *have = rq_calloc(b->npoints + 1, 1);
-    char *pcsv = rq_path_cat(dir, "sweep.csv"), *pjson = rq_path_cat(dir, "sweep.json");
+    char *pcsv = rq_path_cat(into, "sweep.csv"), *pjson = rq_path_cat(into, "sweep.json");
     int rc = -1;
     rq_atomic ac, aj;
     FILE *fc = NULL, *fj = NULL;
@@ -423,10 +424,10 @@ int rq_batch_assemble(const char *dir, int report, rq_batch_report *rep, char *e
         goto io;
     }
     if (rq_atomic_commit(&aj) != 0) goto io;
-    if (b->kind == RQ_SWEEP_POPULATION && present == b->npoints && write_population(&m, rec, dir) != 0) goto io;
+    if (b->kind == RQ_SWEEP_POPULATION && present == b->npoints && write_population(&m, rec, into) != 0) goto io;
     if (report) {
         char rerr[512];
-        if (rq_sweep_report_write(b, rec, have, dir, rerr, sizeof rerr) != RQ_OK) {
+        if (rq_sweep_report_write(b, rec, have, into, rerr, sizeof rerr) != RQ_OK) {
             snprintf(err, errlen, "%s: cannot write the report: %s", dir, rerr);
             goto done;
         }

@@ -12,6 +12,11 @@
  * merged: the output files are always assembled from DIR/manifest.json and
  * the point files (batch/manifest.c), so a merged directory holds the same
  * bytes as a single run.
+ *
+ * DIR is locked for the run and its assembled files (manifest.json, the
+ * tables, the report) are staged and made visible as one set
+ * (rq_outset_*, runtime/atomic.c); the point files are not part of the set:
+ * each is complete on its own and named by its content.
  */
 #include <errno.h>
 #include <math.h>
@@ -108,6 +113,8 @@ rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_option
         snprintf(err, errlen, "shard %u/%u: K must be between 1 and N", o->shard_k, o->shard_n);
         return RQ_ERR_INPUT;
     }
+    rq_outset *set = rq_outset_begin(dir, err, errlen);
+    if (!set) return errno == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
     char *pdir = rq_path_cat(dir, "points");
     sweep_run r;
     memset(&r, 0, sizeof r);
@@ -121,7 +128,7 @@ rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_option
         goto done;
     }
     for (size_t i = 0; i < b->npoints; i++) rq_point_hash(b, b->nparams, b->param, b->values + i * b->nparams, r.hash[i]);
-    if (rq_manifest_write(b, dir, r.hash) != 0) {
+    if (rq_manifest_write(b, rq_outset_dir(set), r.hash) != 0) {
         snprintf(err, errlen, "%s: cannot write manifest.json: %s", dir, strerror(errno));
         rc = RQ_ERR_IO;
         goto done;
@@ -157,15 +164,17 @@ rq_status rq_sweep_run(const rq_batch *b, const char *dir, const rq_batch_option
         goto done;
     }
     size_t selected = rep->selected, reused = rep->reused, computed = rep->computed;
-    if (rq_batch_assemble(dir, !o->no_report, rep, err, errlen) != 0) {
+    if (rq_batch_assemble(dir, rq_outset_dir(set), !o->no_report, rep, err, errlen) != 0) {
         rc = RQ_ERR_IO;
         goto done;
     }
     rep->selected = selected;
     rep->reused = reused;
     rep->computed = computed;
-    rc = RQ_OK;
+    rc = rq_outset_commit(set, err, errlen);
+    set = NULL;
 done:
+    rq_outset_abort(set);
     rep->seconds = now_s() - t0;
     rq_free(pdir);
     rq_free(r.hash);
@@ -238,6 +247,7 @@ rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char 
     char *opoints = rq_path_cat(out, "points");
     rq_manifest m;
     memset(&m, 0, sizeof m);
+    rq_outset *set = NULL;
     rq_status rc = RQ_ERR_NOMEM;
     if (!texts || !opoints) goto done;
     for (size_t d = 0; d < ndirs; d++) {
@@ -261,12 +271,16 @@ rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char 
         rc = RQ_ERR_INPUT;
         goto done;
     }
+    if (!(set = rq_outset_begin(out, err, errlen))) {
+        rc = errno == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
+        goto done;
+    }
     if (rq_mkdir_p(opoints) != 0) {
         snprintf(err, errlen, "%s: cannot create the directory: %s", opoints, strerror(errno));
         rc = RQ_ERR_IO;
         goto done;
     }
-    char *om = rq_path_cat(out, "manifest.json");
+    char *om = rq_path_cat(rq_outset_dir(set), "manifest.json");
     if (!om || write_bytes(om, texts[0], mlen) != 0) {
         rq_free(om);
         snprintf(err, errlen, "%s: cannot write manifest.json: %s", out, strerror(errno));
@@ -306,12 +320,14 @@ rq_status rq_sweep_merge_with(size_t ndirs, const char *const *dirs, const char 
         rep->selected++;
         if (found) rep->reused++;
     }
-    if (rq_batch_assemble(out, !(o && o->no_report), rep, err, errlen) != 0) {
+    if (rq_batch_assemble(out, rq_outset_dir(set), !(o && o->no_report), rep, err, errlen) != 0) {
         rc = RQ_ERR_IO;
         goto done;
     }
-    rc = RQ_OK;
+    rc = rq_outset_commit(set, err, errlen);
+    set = NULL;
 done:
+    rq_outset_abort(set);
     rep->seconds = now_s() - t0;
     for (size_t d = 0; texts && d < ndirs; d++) rq_free(texts[d]);
     rq_free(texts);

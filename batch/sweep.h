@@ -230,9 +230,12 @@ int rq_manifest_write(const rq_batch *b, const char *dir, char (*hash)[33]);
  * message in err. */
 int rq_manifest_read(const char *dir, rq_manifest *m, char *err, size_t errlen);
 void rq_manifest_clear(rq_manifest *m);
-/* Assemble the output files of dir (sweep or population tables, their
- * JSON, and the report unless report == 0) from its manifest and point
- * files; 0, or -1 with a message in err; counts in rep. */
-int rq_batch_assemble(const char *dir, int report, rq_batch_report *rep, char *err, size_t errlen);
+/* Assemble the output files (sweep or population tables, their JSON, and
+ * the report unless report == 0) into `into` from the manifest.json there
+ * and the point files of dir (into is dir's staging directory,
+ * rq_outset_dir, so that the set appears whole); 0, or -1 with a message
+ * in err; counts in rep. */
+int rq_batch_assemble(const char *dir, const char *into, int report, rq_batch_report *rep, char *err,
+                      size_t errlen);
 
 #endif

@@ -6,6 +6,7 @@
  */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -125,6 +126,22 @@ static int ends_with(const char *s, const char *suffix)
     return n > m && strcmp(s + n - m, suffix) == 0;
 }
 
+/* -o OUT (and OUT_A.mtx ... OUT_D.mtx for .mtx) must not be a file the
+ * network was read from: 0, or 2 with the message printed. */
+static int check_outputs(const rq_session *s, const char *outpath)
+{
+    if (!ends_with(outpath, ".mtx")) return rq_cli_check_output(s, outpath);
+    size_t n = strlen(outpath) + 8;
+    char *p = malloc(n);
+    int rc = p ? rq_cli_check_output(s, outpath) : 2;
+    for (int k = 0; k < 4 && rc == 0; k++) {
+        snprintf(p, n, "%.*s_%c.mtx", (int)(strlen(outpath) - 4), outpath, "ABCD"[k]);
+        rc = rq_cli_check_output(s, p);
+    }
+    free(p);
+    return rc;
+}
+
 int rq_cmd_compile(int argc, char **argv)
 {
     const char *file = NULL, *outpath = NULL;
@@ -165,6 +182,11 @@ int rq_cmd_compile(int argc, char **argv)
     rq_network *net = NULL;
     rq_status st = rq_network_compile_file(s, file, &net);
     int status = rq_cli_finish(s);
+    if (st == RQ_OK && outpath && check_outputs(s, outpath) != 0) {
+        rq_session_free(s);
+        rq_network_free(net);
+        return 2;
+    }
     rq_session_free(s);
     if (st == RQ_ERR_NOMEM) {
         fprintf(stderr, "rideq: out of memory\n");

@@ -1,6 +1,8 @@
 /*
  * cmd_export.c — `rideq export PLANT -o OUT.mat|OUT.mtx`: a plant as a
- * state space (A, B, C, D) plus OUT.yaml, a plant file that reads it back.
+ * state space (A, B, C, D) plus OUT.mat.yaml (OUT.mtx.yaml), a plant file
+ * that reads it back, named after the whole output so that it is never the
+ * input plant file (the library refuses an output that is a file it read).
  */
 #include <stdio.h>
 #include <string.h>
@@ -23,8 +25,9 @@ int rq_cmd_export(int argc, char **argv)
         if (rq_cli_is_help(a)) {
             printf("%s\n\nWrite PLANT (kind: plant) as a state space x' = A x + B f, y = C x + D f:\n"
                    "OUT.mat (MATLAB v5; --v73 for v7.3) or OUT_A.mtx ... OUT_D.mtx (Matrix\n"
-                   "Market, 17 significant digits), and OUT.yaml, a plant document with the\n"
-                   "channel names that reads the matrices back (source: statespace).\n"
+                   "Market, 17 significant digits), and OUT.mat.yaml (OUT.mtx.yaml), a plant\n"
+                   "document with the channel names that reads the matrices back (source:\n"
+                   "statespace).  An output that is a file the plant was read from is refused.\n"
                    "A structural plant M q'' + C q' + K q = f becomes x = [q; q'] with\n"
                    "displacement outputs.  --channels keeps only the listed channels.\n\n%s",
                    usage, rq_cli_limits_help);

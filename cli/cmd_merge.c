@@ -44,6 +44,7 @@ int rq_cmd_merge(int argc, char **argv)
     }
     if (!n) return rq_cli_usage_error(usage, "no shard directories given");
     if (!out) return rq_cli_usage_error(usage, "name the output directory with -o OUT");
+    if (rq_cli_check_output(NULL, out) != 0) return 2; /* empty or the root */
     rq_batch_report rep;
     char err[1024];
     rq_batch_options o;

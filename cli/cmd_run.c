@@ -122,7 +122,8 @@ static char *default_outdir(const char *file)
 
 /* Some configurations could not be evaluated (a numerical failure): say
  * which and why, and keep the others in DIR/results.partial.json without
- * touching the results of an earlier good run. */
+ * touching the results of an earlier good run (the caller holds DIR's
+ * lock). */
 static void partial_result(rq_results *r, const rq_study *st, const char *file, const char *outdir, size_t nset,
                            char **set_path, const double *set_value)
 {
@@ -134,15 +135,12 @@ static void partial_result(rq_results *r, const rq_study *st, const char *file, 
         nfail++;
     }
     rq_results_set_overrides(r, nset, (const char *const *)set_path, set_value);
-    char *dflt = outdir ? NULL : default_outdir(file);
-    if (!outdir) outdir = dflt;
-    if (outdir && rq_results_write_partial(r, outdir) == RQ_OK)
+    if (rq_results_write_partial(r, outdir) == RQ_OK)
         fprintf(stderr, "rideq: %zu of %zu configurations evaluated: partial results in %s/results.partial.json "
                         "(no results.json, seats.csv or report written)\n",
                 nconf - nfail, nconf, outdir);
-    else if (outdir)
+    else
         fprintf(stderr, "rideq: error: cannot write the partial results to '%s': %s\n", outdir, strerror(errno));
-    free(dflt);
 }
 
 int rq_cmd_run(int argc, char **argv)
@@ -285,21 +283,34 @@ int rq_cmd_run(int argc, char **argv)
         }
     }
     int status = rq_cli_finish(s);
+    if (st) status = 0; /* warnings only */
+    char *dflt = NULL;
+    /* the output directory is checked against the files the study read and
+     * locked before the (possibly long) run, so that a second writer into
+     * it is refused at once instead of after its work */
+    if (st && !outdir) outdir = dflt = default_outdir(file);
+    if (st && (!outdir || rq_cli_check_outdir(s, outdir, rq_cli_run_outputs) != 0)) status = 2;
     rq_session_free(s);
-    if (!st) {
+    rq_outset *set = NULL;
+    char err[512];
+    if (st && !status && !(set = rq_outset_begin(outdir, err, sizeof err))) {
+        fprintf(stderr, "rideq: error: %s\n", err);
+        status = 1;
+    }
+    unsigned char *occ = NULL;
+    if (st && !status && occupied) {
+        occ = malloc(rq_study_seat_count(st) + 1);
+        if (!occ || parse_occupied(st, occupied, occ) != 0) status = 2;
+    }
+    if (!st || status) {
+        free(occ);
+        rq_outset_abort(set);
+        rq_study_free(st);
         for (int k = 0; set_path && k < nset; k++) free(set_path[k]);
         free(set_path);
         free(set_value);
+        free(dflt);
         return status ? status : 2;
-    }
-    unsigned char *occ = NULL;
-    if (occupied) {
-        occ = malloc(rq_study_seat_count(st) + 1);
-        if (!occ || parse_occupied(st, occupied, occ) != 0) {
-            free(occ);
-            rq_study_free(st);
-            return 2;
-        }
     }
     if (rq_study_wants_overall(st)) overall = 1;
     struct sigaction old_int;
@@ -312,9 +323,7 @@ int rq_cmd_run(int argc, char **argv)
     o.occupied = occ;
     rq_results *r = NULL;
     rq_overall *ov = NULL;
-    char err[512];
     int exit_status = 0;
-    char *dflt = NULL;
     rq_status rc = rq_study_run(st, &o, &r, err, sizeof err);
     free(occ);
     if (rc == RQ_ERR_NUMERIC && r) {
@@ -353,11 +362,11 @@ int rq_cmd_run(int argc, char **argv)
     }
     if (ov) rq_results_set_overall(r, ov);
     rq_results_set_overrides(r, (size_t)nset, (const char *const *)set_path, set_value);
-    if (!outdir) outdir = dflt = default_outdir(file);
     if (json) rq_results_print_json(r, stdout);
     else rq_results_print_table(r, stdout);
-    if (outdir) {
-        rq_status wr = rq_results_write(r, outdir);
+    {
+        const char *stage = rq_outset_dir(set);
+        rq_status wr = rq_results_write(r, stage);
         if (wr != RQ_OK) {
             fprintf(stderr, "rideq: error: cannot write results to '%s': %s\n", outdir,
                     wr == RQ_ERR_NUMERIC ? "a non-finite number in the results" : strerror(errno));
@@ -369,14 +378,31 @@ int rq_cmd_run(int argc, char **argv)
                 rq_report_options ro;
                 rq_report_options_init(&ro);
                 ro.nthreads = nthreads;
-                if (rq_report_write(r, &ro, outdir, rerr, sizeof rerr) != RQ_OK) {
+                if (rq_report_write(r, &ro, stage, rerr, sizeof rerr) != RQ_OK) {
                     fprintf(stderr, "rideq: error: cannot write the report to '%s': %s\n", outdir, rerr);
                     exit_status = 1;
                 } else {
                     report_ok = 1;
                 }
             }
-            if (!json) {
+            /* all of the set or none of it: a failed report leaves the
+             * previous set as it was */
+            if (!exit_status) {
+                rq_outset *done = set;
+                set = NULL;
+                if (rq_outset_commit(done, err, sizeof err) != RQ_OK) {
+                    fprintf(stderr, "rideq: error: %s\n", err);
+                    exit_status = 1;
+                } else {
+                    /* a partial result of an earlier failed run no longer applies */
+                    size_t n = strlen(outdir) + 32;
+                    char *pp = malloc(n);
+                    if (pp) snprintf(pp, n, "%s/results.partial.json", outdir);
+                    if (pp) remove(pp);
+                    free(pp);
+                }
+            }
+            if (!json && !exit_status) {
                 printf("\nwrote %s/results.json, %s/seats.csv", outdir, outdir);
                 if (ov) printf(", %s/overall.csv", outdir);
                 if (report_ok) printf(", %s/report.html", outdir);
@@ -385,6 +411,7 @@ int rq_cmd_run(int argc, char **argv)
         }
     }
 done:
+    rq_outset_abort(set);
     if (caught) sigaction(SIGINT, &old_int, NULL);
     for (int k = 0; k < nset; k++) free(set_path[k]);
     free(set_path);

@@ -76,20 +76,40 @@ static int parse_common(int argc, char **argv, int i, const char *use, const cha
     return -2;
 }
 
+/* What a sweep writes in its directory (batch/manifest.c, point.c). */
+static const char *const sweep_outputs[] = {"sweep.csv", "sweep.json", "population.csv", "population.json",
+                                            "manifest.json", "optimize.json", "optimize.csv", "report.html", "points",
+                                            "plots", NULL};
+
 /* Load the batch study, its diagnostics printed; NULL with *code the exit
- * status (1 when no session could be made, else the diagnostics' or 2). */
-static rq_batch *load_batch(const char *study, int *code)
+ * status (1 when no session or name could be made, else the diagnostics'
+ * or 2).  The output directory is out, or when NULL the default (*dflt,
+ * malloc'ed; freed on failure); it is refused when it is empty, the root,
+ * or holds an output named like a file the study read. */
+static rq_batch *load_batch(const char *study, const char *out, char **dflt, int *code)
 {
     rq_session *s = rq_session_new();
     rq_batch *b = NULL;
-    if (!s) {
+    const char *dir = out ? out : (*dflt = default_dir(study));
+    if (!s || !dir) {
+        rq_session_free(s);
+        free(*dflt);
+        *dflt = NULL;
         *code = 1;
         return NULL;
     }
     rq_status st = rq_batch_load(s, study, &b);
     int rc = rq_cli_finish(s);
+    if (st == RQ_OK && rq_cli_check_outdir(s, dir, sweep_outputs) != 0) {
+        rq_batch_free(b);
+        b = NULL;
+        st = RQ_ERR_INPUT;
+        rc = 2;
+    }
     rq_session_free(s);
     if (st != RQ_OK) {
+        free(*dflt);
+        *dflt = NULL;
         *code = rc ? rc : 2;
         return NULL;
     }
@@ -128,16 +148,17 @@ int rq_cmd_sweep(int argc, char **argv)
     }
     if (!study) return rq_cli_usage_error(usage, "no study given");
     int rc;
-    rq_batch *b = load_batch(study, &rc);
+    char *dflt = NULL;
+    rq_batch *b = load_batch(study, out, &dflt, &rc);
     if (!b) return rc;
+    const char *dir = out ? out : dflt;
     if (!rq_batch_has_sweep(b)) {
         fprintf(stderr, "rideq sweep: %s has no sweep: or population: section (optimize: runs with 'rideq optimize')\n",
                 study);
         rq_batch_free(b);
+        free(dflt);
         return 2;
     }
-    char *dflt = out ? NULL : default_dir(study);
-    const char *dir = out ? out : dflt;
     rq_batch_options o;
     rq_batch_options_init(&o);
     o.nthreads = jobs;
@@ -194,15 +215,16 @@ int rq_cmd_optimize(int argc, char **argv)
     }
     if (!study) return rq_cli_usage_error(ousage, "no study given");
     int rc;
-    rq_batch *b = load_batch(study, &rc);
+    char *dflt = NULL;
+    rq_batch *b = load_batch(study, out, &dflt, &rc);
     if (!b) return rc;
+    const char *dir = out ? out : dflt;
     if (!rq_batch_has_optimize(b)) {
         fprintf(stderr, "rideq optimize: %s has no optimize: section\n", study);
         rq_batch_free(b);
+        free(dflt);
         return 2;
     }
-    char *dflt = out ? NULL : default_dir(study);
-    const char *dir = out ? out : dflt;
     rq_batch_options o;
     rq_batch_options_init(&o);
     o.nthreads = jobs;
@@ -266,6 +288,10 @@ int rq_cmd_batch(int argc, char **argv)
     if (!np || !out) {
         free(paths);
         return rq_cli_usage_error(busage, np ? "name the output directory with -o DIR" : "no study given");
+    }
+    if (rq_cli_check_output(NULL, out) != 0) { /* empty or the root; each study's DIR/NAME is checked by its run */
+        free(paths);
+        return 2;
     }
     for (size_t i = 0; i < np; i++) /* DIR/NAME must be unique */
         for (size_t j = 0; j < i; j++) {

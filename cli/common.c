@@ -1,7 +1,10 @@
 /*
- * common.c — option and number parsing shared by the subcommands.
+ * common.c — option and number parsing shared by the subcommands, and the
+ * check every writing command makes before it writes: that an output path
+ * is not empty, not the root and not a file the command read.
  */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -231,4 +234,39 @@ void rq_cli_limits_apply(const rq_cli_limits *l, rq_session *s)
     if (l->max_errors) rq_session_set_max_errors(s, l->max_errors);
     for (int k = 0; k < RQ_LIMIT_COUNT; k++)
         if (l->value[k]) rq_session_set_limit(s, (rq_limit)k, l->value[k]);
+}
+
+int rq_cli_check_output(const rq_session *s, const char *path)
+{
+    size_t n = rq_session_file_count(s);
+    const char **in = malloc((n + 1) * sizeof *in);
+    if (!in) {
+        fprintf(stderr, "rideq: error: out of memory\n");
+        return 2;
+    }
+    for (size_t k = 0; k < n; k++) in[k] = rq_session_file(s, k);
+    char err[PATH_MAX + 512];
+    rq_status rc = rq_output_check(path, n, in, err, sizeof err);
+    free(in);
+    if (rc == RQ_OK) return 0;
+    fprintf(stderr, "rideq: error: %s\n", err);
+    return 2;
+}
+
+const char *const rq_cli_run_outputs[] = {"results.json", "seats.csv", "overall.csv", "report.html",
+                                          "results.partial.json", "plots", NULL};
+
+int rq_cli_check_outdir(const rq_session *s, const char *dir, const char *const *names)
+{
+    if (rq_cli_check_output(s, dir)) return 2;
+    for (size_t k = 0; names && names[k]; k++) {
+        size_t n = strlen(dir) + strlen(names[k]) + 2;
+        char *p = malloc(n);
+        if (!p) return 2;
+        snprintf(p, n, "%s/%s", dir, names[k]);
+        int st = rq_cli_check_output(s, p);
+        free(p);
+        if (st) return st;
+    }
+    return 0;
 }

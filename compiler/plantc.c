@@ -546,6 +546,25 @@ static int write_plant_yaml(const char *path, const rq_plant *p, const char *fro
 static rq_status plant_export(rq_session *s, const char *plant_path, const char *out_path, const char *channels,
                               int v73, char *err, size_t errlen);
 
+/* Every file the export would write, checked against the files the plant
+ * was read from (rq_output_check) before any is written. */
+static rq_status check_outputs(rq_session *s, const char *stem, int mtx, const char *out_path, const char *ypath,
+                               char *err, size_t errlen)
+{
+    size_t n = rq_session_file_count(s);
+    const char **in = rq_malloc((n + 1) * sizeof *in);
+    if (!in) return RQ_ERR_NOMEM;
+    for (size_t k = 0; k < n; k++) in[k] = rq_session_file(s, k);
+    rq_status rc = rq_output_check(ypath, n, in, err, errlen);
+    for (int k = 0; k < 4 && rc == RQ_OK; k++) {
+        char *p = mtx ? rq_sprintf(s, "%s_%c.mtx", stem, "ABCD"[k]) : NULL;
+        if (mtx && !p) rc = RQ_ERR_NOMEM;
+        else if (mtx || k == 0) rc = rq_output_check(mtx ? p : out_path, n, in, err, errlen);
+    }
+    rq_free(in);
+    return rc;
+}
+
 /* The export's failures, in err, are the session's too (rq_session_errmsg). */
 rq_status rq_plant_export(rq_session *s, const char *plant_path, const char *out_path, const char *channels, int v73,
                           char *err, size_t errlen)
@@ -571,7 +590,9 @@ static rq_status plant_export(rq_session *s, const char *plant_path, const char 
     size_t *in = rq_malloc((p->m + 1) * sizeof *in), *out = rq_malloc((p->p + 1) * sizeof *out);
     size_t nin = 0, nout = 0;
     double *A = NULL, *B = NULL, *C = NULL, *D = NULL;
-    char *stem = rq_sstrndup(s, out_path, len - 4), *ypath = rq_sprintf(s, "%s.yaml", stem);
+    /* the companion plant file is OUT.mat.yaml (OUT.mtx.yaml): OUT.yaml would
+     * be the input itself in `export plant.yaml -o plant.mat` */
+    char *stem = rq_sstrndup(s, out_path, len - 4), *ypath = rq_sprintf(s, "%s.yaml", out_path);
     rc = RQ_ERR_NOMEM;
     if (!in || !out || !stem || !ypath) goto done;
     if (channels) {
@@ -600,6 +621,8 @@ static rq_status plant_export(rq_session *s, const char *plant_path, const char 
     }
     rq_matrix mats[4] = {{nx, nx, A}, {nx, nin, B}, {nout, nx, C}, {nout, nin, D}};
     const char *names[4] = {"A", "B", "C", "D"};
+    rc = check_outputs(s, stem, mtx, out_path, ypath, err, errlen);
+    if (rc != RQ_OK) goto done;
     if (mtx) {
         for (int k = 0; k < 4 && rc == RQ_OK; k++) {
             char *mp = rq_sprintf(s, "%s_%s.mtx", stem, names[k]);

@@ -193,6 +193,25 @@ void rq_data_file_add(rq_session *s, const char *path)
     s->data = d;
 }
 
+/* The files read: the YAML sources, then the data files (both lists are
+ * short, so walking them per index is cheaper than keeping an array). */
+size_t rq_session_file_count(const rq_session *s)
+{
+    size_t n = 0;
+    for (const rq_source *src = s ? s->sources : NULL; src; src = src->next) n++;
+    for (const rq_source *d = s ? s->data : NULL; d; d = d->next) n++;
+    return n;
+}
+
+const char *rq_session_file(const rq_session *s, size_t i)
+{
+    for (const rq_source *src = s ? s->sources : NULL; src; src = src->next)
+        if (i-- == 0) return src->path;
+    for (const rq_source *d = s ? s->data : NULL; d; d = d->next)
+        if (i-- == 0) return d->path;
+    return NULL;
+}
+
 const rq_source *rq_source_find(const rq_session *s, const char *path)
 {
     if (!path) return NULL;

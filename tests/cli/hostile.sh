@@ -27,7 +27,7 @@ python3 tests/hostile/run.py "$R" "$T/h" $opts || fail "hostile inputs (see abov
 
 # interrupts: the previous results stay, or a complete new pair replaces them
 python3 - "$R" "$T" <<'PY' || fail "interrupted run"
-import json, os, signal, subprocess, sys, time
+import json, os, shutil, signal, subprocess, sys, time
 r, t = sys.argv[1], sys.argv[2]
 out = os.path.join(t, "int")
 old = b'{"previous": "good"}\n'
@@ -37,8 +37,9 @@ subprocess.run([r, "run", "examples/helicopter/study.yaml", "-o", out, "--thread
 full = time.monotonic() - t0
 interrupted = 0
 for k, delay in enumerate([0.0, 0.02, 0.05] + [full * f for f in (0.2, 0.4, 0.6, 0.8, 0.9, 0.95)]):
-    for f in os.listdir(out):
-        os.remove(os.path.join(out, f))
+    for f in os.listdir(out):  # a killed run may leave its staging directory (docs/robustness.md)
+        p = os.path.join(out, f)
+        shutil.rmtree(p) if os.path.isdir(p) else os.remove(p)
     with open(os.path.join(out, "results.json"), "wb") as f:
         f.write(old)
     p = subprocess.Popen([r, "run", "examples/helicopter/study.yaml", "-o", out, "--threads", "1", "--no-report"],

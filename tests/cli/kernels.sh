@@ -27,7 +27,7 @@ mkdir -p "$T/examples"
 cp -r examples/helicopter examples/seats examples/occupants examples/absorbers "$T/examples/"
 H=$T/examples/helicopter
 "$R" export "$H/plant.yaml" -o "$H/ss.mat"
-sed "s|plant: plant.yaml|plant: ss.yaml|" "$H/study.yaml" > "$H/study-ss.yaml"
+sed "s|plant: plant.yaml|plant: ss.mat.yaml|" "$H/study.yaml" > "$H/study-ss.yaml"
 
 # a dense 520-state plant: lightly damped modes (1-60 Hz, 2-5 %) coupled by a
 # small seeded dense perturbation, in Matrix Market files

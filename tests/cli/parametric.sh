@@ -141,7 +141,7 @@ sed 's/^  airspeed: 80 /  airspeed: 60 /' "$E/plant.yaml" > "$E/edit60.yaml"
 "$R" frf "$E/linear60.yaml" --drive hub.z,hub.x $OUTS $FE > "$T/l60.csv"
 cmp "$T/p60.csv" "$T/e60.csv"               # use: override = the param edited in place
 "$R" export "$E/at60.yaml" -o "$T/x60.mat" > /dev/null   # the interpolated plant exports and reads back
-"$R" frf "$T/x60.yaml" --drive hub.z,hub.x $OUTS $FE > "$T/x60.csv"
+"$R" frf "$T/x60.mat.yaml" --drive hub.z,hub.x $OUTS $FE > "$T/x60.csv"
 cmp "$T/p60.csv" "$T/x60.csv"
 $CMP "$T/n60.csv" "$T/p60.csv" 1e-3         # cubic: about 1e-4 here
 $CMP "$T/n60.csv" "$T/l60.csv" -1e-3        # linear: about 2e-2

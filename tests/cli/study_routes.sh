@@ -14,7 +14,7 @@ H=$T/examples/helicopter
 "$R" export "$H/plant.yaml" -o "$H/ss73.mat" --v73
 "$R" export "$H/plant.yaml" -o "$H/ssmtx.mtx"
 for v in ss5 ss73 ssmtx; do
-  sed "s|plant: plant.yaml|plant: $v.yaml|" "$H/study.yaml" > "$H/study-$v.yaml"
+  sed "s|plant: plant.yaml|plant: $v.$([ $v = ssmtx ] && echo mtx || echo mat).yaml|" "$H/study.yaml" > "$H/study-$v.yaml"
 done
 "$R" run "$H/study.yaml" -o "$T/net" --json --overall > "$T/net.json"
 "$R" run "$H/study.yaml" -o "$T/mono" --monolithic --json --no-report > "$T/mono.json"

@@ -188,7 +188,9 @@ PY
 
 # --- no report -------------------------------------------------------------
 "$R" sweep "$H/sweep-msa.yaml" -o "$T/a" --quiet --no-report --shard 1/45
-test -f "$T/a/report.html"     # the earlier one stays; a fresh directory gets none:
+# the earlier report belonged to the previous set, which this one replaces
+# whole (docs/robustness.md, "Atomic outputs"); a fresh directory gets none:
+test ! -e "$T/a/report.html" && [ -z "$(ls "$T/a/plots" 2>/dev/null)" ] && test -f "$T/a/sweep.csv"
 "$R" sweep "$H/sweep-msa.yaml" -o "$T/bare" --quiet --no-report --shard 1/45
 test ! -e "$T/bare/report.html" && test ! -e "$T/bare/plots" && test -f "$T/bare/sweep.csv"
 

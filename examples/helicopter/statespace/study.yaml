@@ -3,11 +3,11 @@ kind: study
 name: example-helicopter-statespace
 doc: >
   The example study with the plant read back through the statespace route:
-  plant.mat and plant.yaml in this folder are written by
+  plant.mat and plant.mat.yaml in this folder are written by
   `rideq export ../plant.yaml -o plant.mat` (make demo does it; they are not
   kept in the repository).  Its ratings equal those of ../study.yaml to about
   1e-12 (tests/cli/study_routes.sh).
-plant: plant.yaml
+plant: plant.mat.yaml
 loads: ../loads.yaml
 seatmap: ../seats.yaml
 params:
