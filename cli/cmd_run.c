@@ -291,16 +291,16 @@ int rq_cmd_run(int argc, char **argv)
     if (st && !outdir) outdir = dflt = default_outdir(file);
     if (st && (!outdir || rq_cli_check_outdir(s, outdir, rq_cli_run_outputs) != 0)) status = 2;
     rq_session_free(s);
+    unsigned char *occ = NULL;
+    if (st && !status && occupied) {
+        occ = malloc(rq_study_seat_count(st) + 1);
+        if (!occ || parse_occupied(st, occupied, occ) != 0) status = 2;
+    }
     rq_outset *set = NULL;
     char err[512];
     if (st && !status && !(set = rq_outset_begin(outdir, err, sizeof err))) {
         fprintf(stderr, "rideq: error: %s\n", err);
         status = 1;
-    }
-    unsigned char *occ = NULL;
-    if (st && !status && occupied) {
-        occ = malloc(rq_study_seat_count(st) + 1);
-        if (!occ || parse_occupied(st, occupied, occ) != 0) status = 2;
     }
     if (!st || status) {
         free(occ);

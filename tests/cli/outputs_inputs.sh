@@ -70,6 +70,7 @@ cmp "$T/o/seats.csv" "$H/seats.yaml" || fail "run overwrote its input"
 # --occupied with an unknown seat: exit 2, and (under ASan) no leak
 set +e
 "$R" run "$H/study.yaml" --occupied NOPE -o "$T/occ" > /dev/null 2> "$T/e5"; rc=$?
+[ ! -e "$T/occ" ] || { echo "outputs_inputs: a refused run created its directory" >&2; exit 1; }
 set -e
 [ $rc -eq 2 ] || fail "--occupied NOPE: exit $rc (want 2): $(cat "$T/e5")"
 echo "outputs_inputs: ok"
