@@ -24,9 +24,8 @@ static char *cp(const char *t)
     return rq_strdup(t ? t : "");
 }
 
-void rq_batch_free(rq_batch *b)
+void rq_batch_clear(rq_batch *b)
 {
-    if (!b) return;
     rq_free(b->study_path);
     rq_free(b->study_name);
     for (size_t i = 0; i < b->nconf; i++) rq_free(b->conf_name[i]);
@@ -52,6 +51,13 @@ void rq_batch_free(rq_batch *b)
     rq_free(b->x0);
     rq_free(b->step);
     rq_free(b->over_values);
+    memset(b, 0, sizeof *b);
+}
+
+void rq_batch_free(rq_batch *b)
+{
+    if (!b) return;
+    rq_batch_clear(b);
     rq_free(b);
 }
 

@@ -87,18 +87,7 @@ int rq_manifest_write(const rq_batch *b, const char *dir, char (*hash)[33])
 
 void rq_manifest_clear(rq_manifest *m)
 {
-    rq_batch *b = &m->b;
-    rq_free(b->study_name);
-    for (size_t i = 0; i < b->nconf; i++) rq_free(b->conf_name[i]);
-    for (size_t i = 0; i < b->nseats; i++) rq_free(b->seat_name[i]);
-    rq_free(b->conf_name);
-    rq_free(b->seat_name);
-    rq_free(b->crew);
-    for (size_t i = 0; i < b->nparams; i++) rq_free(b->param[i].path);
-    rq_free(b->param);
-    for (size_t i = 0; i < b->ncols; i++) rq_free(b->col[i].name);
-    rq_free(b->col);
-    rq_free(b->values);
+    rq_batch_clear(&m->b);
     rq_free(m->hash);
     memset(m, 0, sizeof *m);
 }

@@ -219,6 +219,10 @@ char *rq_point_path(const char *dir, const char *hash);
 struct rq_node;
 double rq_node_number(const struct rq_node *n);
 
+/* Free what b owns and zero it (b itself is not freed: rq_batch_free does
+ * both); a zeroed or partly filled b is fine. */
+void rq_batch_clear(rq_batch *b);
+
 /* What the assembly needs, read back from manifest.json (manifest.c). */
 typedef struct rq_manifest {
     rq_batch b;          /* names, kind, columns, percentiles, points */
