@@ -16,6 +16,10 @@ mkdir -p "$M"
 mount -t tmpfs -o size=24m tmpfs "$M" 2>/dev/null || { rm -rf "$T"; skip "mount -t tmpfs failed"; }
 trap 'umount "$M" 2>/dev/null; rm -rf "$T"' EXIT
 fail() { echo "outputs_fulldisk: $*" >&2; exit 1; }
+# under the sanitizers: libhdf5's own blocks after a failed close are not
+# rideq's leaks (tests/lsan.supp)
+LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS
 H=examples/helicopter
 
 # the previous outputs, written while there is room
