@@ -724,8 +724,10 @@ RQ_API rq_status rq_iso_rate_harmonic(size_t naxes, const rq_iso_harmonic_axis *
 #define RQ_ISO_MAX_WARNINGS 16
 #define RQ_ISO_NAME_MAX 64
 typedef struct rq_iso_rate_request {
-    double fs_hz;             /* > 0, or 0: take it from the time column */
-    const char *time_column;  /* NULL: "t", "time" or "time_s" when fs_hz == 0 */
+    double fs_hz;             /* > 0, or 0: take it from the time column; given
+                                 with a time column, the column must agree
+                                 (1 %) unless ignore_time */
+    const char *time_column;  /* NULL: "t", "time" or "time_s" */
     const char *axis_column[RQ_AXIS_COUNT]; /* column (name or 1-based number) per
                                                axis; all NULL: x, y, z, ax, ... */
     size_t noverrides;        /* weighting overrides: column or axis name */
@@ -739,6 +741,7 @@ typedef struct rq_iso_rate_request {
     rq_iso_rater_opts rater;
     int allow_low_rate;       /* 1: a rate at which a digital weighting is outside
                                  the ISO 8041-1 tolerance is a warning, not an error */
+    int ignore_time;          /* 1: with fs_hz given, a time column is not read */
     /* Called about every 2^16 rows with rows read and the fraction of the
      * file read (negative when unknown); NULL for none. */
     void (*progress)(void *ctx, unsigned long long rows, double fraction);

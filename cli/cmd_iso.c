@@ -27,7 +27,7 @@ static const char usage_rate[] =
     "                      [--location seat|backrest|feet|head]\n"
     "                      [--purpose comfort|health|perception|sickness] [--exposure T]\n"
     "                      [--tau S] [--settle S] [--health-b1 LO,HI] [--health-b2 LO,HI] [--json]\n"
-    "                      [--allow-low-rate] [--limit csv-rows=N] [--limit csv-cols=N]";
+    "                      [--allow-low-rate] [--ignore-time] [--limit csv-rows=N] [--limit csv-cols=N]";
 static const char usage_iso[] = "usage: rideq iso weights|rate [OPTIONS]  ('rideq iso weights --help')";
 
 /* ---- helpers ------------------------------------------------------------ */
@@ -469,7 +469,9 @@ static int cmd_rate(int argc, char **argv)
                    "--settle ignores the first S seconds of filter output; --health-b1/--health-b2\n"
                    "replace the caution-zone bounds (defaults 0.43,0.86 m/s^2 at 8 h and 8.5,17).\n"
                    "A rate at which a digital weighting is outside the ISO 8041-1 tolerance is an\n"
-                   "error; --allow-low-rate rates the data anyway (with a warning on stderr).\n\n%s",
+                   "error; --allow-low-rate rates the data anyway (with a warning on stderr).\n"
+                   "With --fs and a time column, each time step must match 1/FS within 1 %%;\n"
+                   "--ignore-time leaves the time column out.\n\n%s",
                    u, rq_cli_limits_help);
             return 0;
         }
@@ -480,6 +482,8 @@ static int cmd_rate(int argc, char **argv)
             json = 1;
         } else if (strcmp(a, "--allow-low-rate") == 0) {
             req.allow_low_rate = 1;
+        } else if (strcmp(a, "--ignore-time") == 0) {
+            req.ignore_time = 1;
         } else if (NEEDVAL("--fs")) {
             if (!OPT("--fs")) return 2;
             fs_text = v;

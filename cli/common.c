@@ -117,6 +117,7 @@ static void flag_note(const char *setting, char *out, size_t size)
         {"fs_hz", "give the rate with --fs FS"},
         {"axis_column", "choose them with --axis x=COLUMN"},
         {"override_column", "set with --weighting COLUMN=W"},
+        {"ignore_time", "leave out --fs to take the rate from the time column, or add --ignore-time"},
     };
     out[0] = '\0';
     if (!setting) return;

@@ -328,9 +328,12 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
                 return -1;
             }
 
-    /* time */
+    /* time: the rate's source when fs_hz is not given; checked against it
+     * when it is (a --fs that contradicts the recorded time is an error,
+     * not a silent choice), unless ignore_time */
     c->time_slot = -1;
-    if (!(req->fs_hz > 0)) {
+    int rate_given = req->fs_hz > 0;
+    if (!rate_given || !req->ignore_time) {
         long tc = -1;
         if (req->time_column) {
             tc = find_column(c, req->time_column);
@@ -348,6 +351,7 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
                         break;
                     }
         }
+        if (tc < 0 && rate_given && !req->time_column) goto channels; /* no time column: the rate holds */
         if (tc < 0) {
             rq_diag *d = rq_error(c->s, at(c, lineno, 1), "csv-rate",
                                   "no sampling rate: give the rate or a time column (t, time or time_s)");
@@ -363,7 +367,7 @@ static int setup(ctx *c, const char *line, size_t n, unsigned long long lineno,
             }
         c->time_slot = add_slot(c, (size_t)tc);
     }
-
+channels:; /* the rate given, no time column */
     /* channels: axes in order, weighting and k from the standard */
     int used_override[RQ_ISO_MAX_CHANNELS] = {0};
     for (int a = 0; a < RQ_AXIS_COUNT; a++) {
@@ -746,6 +750,7 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
         }
     } else {
         rep->fs_hz = fs;
+        dt = 1.0 / fs; /* what a time column must show */
         st = fs > FS_MAX ? RQ_ERR_INPUT : rq_iso_rater_new(c->nch, c->ch_w, fs, &req->rater, &r);
         if (st != RQ_OK) {
             if (st == RQ_ERR_INPUT) bad_rate(s, fs, 0);
@@ -788,12 +793,20 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
                 npre++;
                 if (npre < PREBUF_ROWS) continue;
             } else {
-                if (c->time_slot >= 0) {
+                if (c->time_slot >= 0 && rows == 1 && !rep->fs_from_time) {
+                    tprev = vals[c->time_slot]; /* the given rate's first row */
+                } else if (c->time_slot >= 0) {
                     double t = vals[c->time_slot], step = t - tprev;
                     if (!(fabs(step - dt) <= 0.01 * dt)) {
-                        rq_error(s, at(c, lineno, tcol), "csv-time",
-                                 "time step %.6g s differs from the sampling interval %.6g s by more than 1 %%",
-                                 step, dt);
+                        rq_diag *d = rq_error(s, at(c, lineno, tcol), "csv-time",
+                                              "time step %.6g s differs from the sampling interval %.6g s by more than 1 %%",
+                                              step, dt);
+                        if (!rep->fs_from_time) { /* the given rate contradicts the data: say it once */
+                            rq_diag_note(s, d, "the sampling rate was given as %.6g Hz", fs);
+                            rq_diag_setting(d, "ignore_time");
+                            bad_rows++;
+                            break;
+                        }
                         bad_rows++;
                         if (too_many(c)) break;
                         tprev = t;
