@@ -138,6 +138,18 @@ typedef struct reader {
     rq_read_err *err;
 } reader;
 
+/* Both text readers start the same way: *out empty, err cleared, r
+ * reading path within its byte bound. */
+static rq_status reader_open(reader *r, const char *path, long long max_bytes, rq_matrix *out, rq_read_err *err)
+{
+    memset(out, 0, sizeof *out);
+    clear_err(err);
+    memset(r, 0, sizeof *r);
+    r->err = err;
+    r->max_bytes = bytes_of(max_bytes);
+    return open_file(path, max_bytes, &r->f, err);
+}
+
 /* Next line into r->buf (newline and a trailing CR removed); 0 at the end,
  * on a read error (r->ioerr) and on a line that cannot be a line of a text
  * file (r->bad, with the error set): a NUL byte, more than RQ_READ_MAX_LINE
@@ -297,13 +309,8 @@ static int next_value(reader *r, size_t *pos, size_t *start, size_t *len, int *h
 rq_status rq_matrix_read_mtx(const char *path, size_t limit, long long max_bytes, rq_matrix *out,
                              rq_read_err *err)
 {
-    memset(out, 0, sizeof *out);
-    clear_err(err);
     reader r;
-    memset(&r, 0, sizeof r);
-    r.err = err;
-    r.max_bytes = bytes_of(max_bytes);
-    rq_status st = open_file(path, max_bytes, &r.f, err);
+    rq_status st = reader_open(&r, path, max_bytes, out, err);
     if (st != RQ_OK) return st;
     st = RQ_ERR_INPUT;
     double *v = NULL;
@@ -552,13 +559,8 @@ fail:
 rq_status rq_matrix_read_csv(const char *path, size_t limit, long long max_bytes, rq_matrix *out,
                              rq_read_err *err)
 {
-    memset(out, 0, sizeof *out);
-    clear_err(err);
     reader r;
-    memset(&r, 0, sizeof r);
-    r.err = err;
-    r.max_bytes = bytes_of(max_bytes);
-    rq_status st = open_file(path, max_bytes, &r.f, err);
+    rq_status st = reader_open(&r, path, max_bytes, out, err);
     if (st != RQ_OK) return st;
     st = RQ_ERR_INPUT;
     double *rowmaj = NULL, *v = NULL;

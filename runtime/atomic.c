@@ -17,22 +17,28 @@
 #include <string.h>
 #include <unistd.h>
 
+char *rq_tmp_path(const char *path)
+{
+    size_t n = strlen(path) + 32;
+    char *tmp = rq_malloc(n);
+    if (!tmp) {
+        errno = ENOMEM;
+        return NULL;
+    }
+    snprintf(tmp, n, "%s.tmp.%ld", path, (long)getpid());
+    return tmp;
+}
+
 FILE *rq_atomic_open(rq_atomic *a, const char *path)
 {
     memset(a, 0, sizeof *a);
-    size_t n = strlen(path);
-    a->path = rq_malloc(n + 1);
-    a->tmp = rq_malloc(n + 32);
-    /* until the name is written, abort must not remove whatever the fresh
-     * block happens to spell (a previous path, say) */
-    if (a->tmp) a->tmp[0] = '\0';
+    a->path = rq_strdup(path);
+    a->tmp = rq_tmp_path(path);
     if (!a->path || !a->tmp) {
         rq_atomic_abort(a);
         errno = ENOMEM;
         return NULL;
     }
-    memcpy(a->path, path, n + 1);
-    snprintf(a->tmp, n + 32, "%s.tmp.%ld", path, (long)getpid());
     a->f = fopen(a->tmp, "w");
     if (!a->f) {
         int e = errno;

@@ -8,6 +8,10 @@
 
 #include "rideq.h"
 
+/* "<path>.tmp.<pid>", rq_malloc'ed: the name every writer of rideq writes
+ * under before renaming into place (NULL with errno ENOMEM). */
+char *rq_tmp_path(const char *path);
+
 /* Create dir and its missing parents (mkdir -p); 0, or -1 with errno. */
 int rq_mkdir_p(const char *dir);
 

@@ -13,10 +13,8 @@
 #include "mem.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <matio.h>
 
@@ -113,15 +111,21 @@ static int write_vars(mat_t *mat, const rq_export_matrix *m, size_t nm,
     return 0;
 }
 
-/* The file as written must read back: rq_mat_verify over the matrices and
- * the name lists (whose dimensions are checked). */
-static int verify(const char *tmp, const rq_export_matrix *m, size_t nm, const rq_export_names *names, size_t nn)
+/* The file written at tmp into place as path, once it reads back: the
+ * matrices bit for bit, the name lists by their dimensions (rq_mat_publish;
+ * tmp is removed when it fails). */
+static int publish(const char *tmp, const char *path, const rq_export_matrix *m, size_t nm,
+                   const rq_export_names *names, size_t nn)
 {
-    rq_mat_expect *want = rq_malloc((nm + nn + 1) * sizeof *want);
-    if (!want) return -1;
+    rq_mat_expect *want = rq_malloc_array(nm + nn + 1, sizeof *want);
+    if (!want) {
+        remove(tmp);
+        errno = ENOMEM;
+        return -1;
+    }
     for (size_t k = 0; k < nm; k++) want[k] = (rq_mat_expect){m[k].name, m[k].rows, m[k].cols, m[k].ld, m[k].v};
     for (size_t k = 0; k < nn; k++) want[nm + k] = (rq_mat_expect){names[k].name, names[k].n, 1, 0, NULL};
-    int rc = rq_mat_verify(tmp, nm + nn, want);
+    int rc = rq_mat_publish(tmp, path, nm + nn, want);
     rq_free(want);
     return rc;
 }
@@ -129,13 +133,8 @@ static int verify(const char *tmp, const rq_export_matrix *m, size_t nm, const r
 int rq_export_mat(const char *path, const rq_export_matrix *m, size_t nm,
                   const rq_export_names *names, size_t nn)
 {
-    size_t cap = strlen(path) + 32;
-    char *tmp = rq_malloc(cap);
-    if (!tmp) {
-        errno = ENOMEM;
-        return -1;
-    }
-    snprintf(tmp, cap, "%s.tmp.%ld", path, (long)getpid());
+    char *tmp = rq_tmp_path(path);
+    if (!tmp) return -1;
     remove(tmp);
     errno = 0;
     mat_t *mat = Mat_CreateVer(tmp, RQ_MAT_HEADER, MAT_FT_MAT5); /* no date: reproducible bytes */
@@ -147,14 +146,12 @@ int rq_export_mat(const char *path, const rq_export_matrix *m, size_t nm,
     } else if (errno) {
         e = errno;
     }
-    if (rc == 0 && verify(tmp, m, nm, names, nn) != 0) rc = -1, e = EIO;
     if (rc == 0) {
-        int fd = open(tmp, O_RDONLY);
-        if (fd < 0 || fsync(fd) != 0) rc = -1, e = errno;
-        if (fd >= 0) close(fd);
+        rc = publish(tmp, path, m, nm, names, nn);
+        e = errno;
+    } else {
+        remove(tmp);
     }
-    if (rc == 0 && rename(tmp, path) != 0) rc = -1, e = errno;
-    if (rc != 0) remove(tmp);
     rq_free(tmp);
     if (rc != 0) errno = e;
     return rc;

@@ -84,15 +84,23 @@ static int var_matches(mat_t *mat, const rq_mat_expect *w)
     return ok;
 }
 
-int rq_mat_verify(const char *path, size_t n, const rq_mat_expect *want)
+int rq_mat_publish(const char *tmp, const char *path, size_t n, const rq_mat_expect *want)
 {
     rq_mat_quiet();
-    mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
-    int ok = mat != NULL;
+    mat_t *mat = Mat_Open(tmp, MAT_ACC_RDONLY);
+    int ok = mat != NULL, e = EIO;
     for (size_t k = 0; ok && k < n; k++) ok = var_matches(mat, &want[k]);
     if (mat) Mat_Close(mat);
-    if (!ok) errno = EIO;
-    return ok ? 0 : -1;
+    if (ok) { /* flush to disk before the rename makes it visible */
+        int fd = open(tmp, O_RDONLY);
+        if (fd < 0 || fsync(fd) != 0) ok = 0, e = errno;
+        if (fd >= 0) close(fd);
+    }
+    if (ok && rename(tmp, path) != 0) ok = 0, e = errno;
+    if (ok) return 0;
+    remove(tmp);
+    errno = e;
+    return -1;
 }
 
 rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const *names,
@@ -101,10 +109,8 @@ rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const 
     for (size_t k = 0; k < nvars; k++)
         if (!mat_name_ok(names[k])) return RQ_ERR_INPUT;
     rq_mat_quiet();
-    size_t n = strlen(path);
-    char *tmp = rq_malloc(n + 32);
+    char *tmp = rq_tmp_path(path);
     if (!tmp) return RQ_ERR_NOMEM;
-    snprintf(tmp, n + 32, "%s.tmp.%ld", path, (long)getpid());
     remove(tmp);
     /* a fixed header text: libmatio's default carries the time of day, so
      * the same matrices would give different bytes on every run */
@@ -132,15 +138,9 @@ rq_status rq_matrix_write_mat(const char *path, size_t nvars, const char *const 
     if (ok && !want) ok = 0;
     for (size_t k = 0; ok && k < nvars; k++)
         want[k] = (rq_mat_expect){names[k], mats[k].rows, mats[k].cols, mats[k].rows, mats[k].v};
-    if (ok && rq_mat_verify(tmp, nvars, want) != 0) ok = 0;
+    if (ok) ok = rq_mat_publish(tmp, path, nvars, want) == 0; /* removes tmp when it fails */
+    else remove(tmp);
     rq_free(want);
-    if (ok) { /* flush to disk before the rename makes it visible */
-        int fd = open(tmp, O_RDONLY);
-        if (fd < 0 || fsync(fd) != 0) ok = 0;
-        if (fd >= 0) close(fd);
-    }
-    if (ok && rename(tmp, path) != 0) ok = 0;
-    if (!ok) remove(tmp);
     rq_free(tmp);
     return ok ? RQ_OK : RQ_ERR_IO;
 }

@@ -38,12 +38,14 @@ typedef struct rq_mat_expect {
     const double *v;
 } rq_mat_expect;
 
-/* Re-open the MAT-file at path and read every expected variable back:
- * 0 when each is there with its dimensions and bytes, else -1 (errno EIO).
- * libmatio's writers do not report every failed write (a full disk leaves a
- * truncated v5 file whose Mat_VarWrite and Mat_Close returned 0), so the
- * file is checked before it is renamed over a good one. */
-int rq_mat_verify(const char *path, size_t n, const rq_mat_expect *want);
+/* Put the MAT-file written at tmp in place as path: re-open it and read
+ * every expected variable back (each there with its dimensions and bytes),
+ * flush it to disk, rename it over path.  libmatio's writers do not report
+ * every failed write (a full disk leaves a truncated v5 file whose
+ * Mat_VarWrite and Mat_Close returned 0), so the file is checked before it
+ * replaces a good one.  0, or -1 with errno (EIO for a file that does not
+ * read back) and tmp removed. */
+int rq_mat_publish(const char *tmp, const char *path, size_t n, const rq_mat_expect *want);
 
 void rq_matrix_free(rq_matrix *m); /* frees m->v and empties *m; NULL is a no-op */
 
