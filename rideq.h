@@ -906,8 +906,9 @@ RQ_API void rq_results_print_json(const rq_results *r, FILE *out);
  * Every point is a full study evaluation in its own session; results are
  * kept per point under DIR/points/ by content hash, so a run that stops
  * resumes where it was and shards merge into the files one run writes.
- * The batch runs set the BLAS to one thread for the process: they run one
- * point per thread, and results must not depend on the core count.
+ * Batch runs evaluate one point per thread; call rq_blas_set_threads(1)
+ * first (the rideq command does), so that the BLAS does not oversubscribe
+ * the cores and results do not depend on the core count.
  */
 
 /* Override a parameter (or a numeric field) for the documents loaded next on
@@ -944,7 +945,7 @@ typedef struct rq_batch_options {
     /* Called after each point from one thread at a time (may be NULL). */
     void (*progress)(void *ctx, size_t done, size_t total);
     void *ctx;
-    int no_report;                  /* 1: no report.html and plots/ (runtime/sweep_report.c) */
+    int no_report;                  /* 1: no report.html and plots/ (batch/sweep_report.c) */
 } rq_batch_options;
 RQ_API void rq_batch_options_init(rq_batch_options *o);
 
@@ -959,7 +960,7 @@ typedef struct rq_batch_report {
 /* Evaluate the sweep (or population) into dir: points/HASH.json per point,
  * manifest.json, then sweep.csv and sweep.json (population.csv/.json for a
  * population) and, unless o->no_report, report.html with its figures in
- * plots/ (runtime/sweep_report.c), over the points present.  Points already
+ * plots/ (batch/sweep_report.c), over the points present.  Points already
  * in dir are not computed again.  RQ_ERR_IO / RQ_ERR_NOMEM with a message
  * in err; failed points are counted in rep->failed and do not stop the
  * others. */
@@ -1125,8 +1126,9 @@ RQ_API void rq_report_options_init(rq_report_options *o);
  * frequency response that cannot be computed (a grid frequency on an
  * undamped pole) is not an error: those figures are left out and the
  * report's warnings say why.  RQ_ERR_IO (errno set) when a file cannot be
- * written, RQ_ERR_NOMEM; the message is in err.  Like rq_overall_run it
- * runs the BLAS single-threaded meanwhile (a process-wide setting). */
+ * written, RQ_ERR_NOMEM; the message is in err.  Its frequency responses
+ * run on threads of their own: a single-threaded BLAS (rq_blas_set_threads)
+ * keeps them fast. */
 RQ_API rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const char *dir, char *err,
                           size_t errlen);
 

@@ -9,7 +9,7 @@
  *   COBYLA  Powell (1994), linear approximations; for objectives that are
  *           not smooth (a max over points can have kinks at the optimum).
  *
- * The objective is a metric of the study (runtime/sweep.h), optionally
+ * The objective is a metric of the study (batch/sweep.h), optionally
  * aggregated (max or mean) over the points of `over:` (a rotor-speed range,
  * a frequency sweep): each objective evaluation evaluates those points in
  * parallel.  Points are not cached on disk (an optimisation evaluates

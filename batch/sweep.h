@@ -1,15 +1,16 @@
 /*
  * sweep.h — batch evaluation of a study (not installed; docs/batch.md).
  *
- * compiler/batch.c elaborates a study's `sweep:`, `population:` and
+ * batch/batch.c elaborates a study's `sweep:`, `population:` and
  * `optimize:` sections into an rq_batch: the parameter paths swept, the
  * points (one row of values per point), the result columns and, for an
- * optimisation, the variables, bounds and objective.  runtime/sweep.c
+ * optimisation, the variables, bounds and objective.  batch/point.c
  * evaluates points (each a full study evaluation in its own session with the
- * point's parameter overrides), keeps one result file per point named by
- * its content hash (so an interrupted or sharded sweep resumes and merges),
- * and assembles sweep.csv / sweep.json (and population.csv / .json);
- * runtime/optimize.c drives NLopt over the same point evaluator.
+ * point's parameter overrides) and keeps one result file per point named by
+ * its content hash (so an interrupted or sharded sweep resumes and merges);
+ * batch/sweep.c runs them, batch/manifest.c assembles sweep.csv / sweep.json
+ * (and population.csv / .json); batch/optimize.c drives NLopt over the same
+ * point evaluator.
  */
 #ifndef RQ_SWEEP_H
 #define RQ_SWEEP_H
@@ -193,7 +194,7 @@ int rq_point_save(const char *dir, const char *hash, const rq_pt_record *rec);
 int rq_metric_parse(const rq_batch *b, const char *text, rq_metric *m, char *err, size_t errlen);
 
 /* report.html and the figures in plots/ of a sweep or population in dir
- * (runtime/sweep_report.c), drawn from the manifest's spec b and the point
+ * (batch/sweep_report.c), drawn from the manifest's spec b and the point
  * records only (rec[i] valid where have[i]), so every run and merge that
  * assembles the same points writes the same bytes.  Files atomic;
  * RQ_ERR_IO / RQ_ERR_NOMEM with a message in err. */

@@ -3,7 +3,7 @@
  * of a sweep, a population or a tuning (docs/batch.md, docs/report.md).
  *
  * A sweep's report is drawn from what sweep.csv is assembled from — the
- * manifest and the point records (runtime/sweep.c, assemble) — and from
+ * manifest and the point records (batch/manifest.c, rq_batch_assemble) — and from
  * nothing else: no path, no time, no machine.  So a run, a resumed run and
  * a merge of shards write the same bytes, as they do for sweep.csv.
  *

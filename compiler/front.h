@@ -229,7 +229,7 @@ typedef struct rq_source {
     struct rq_source *next;
 } rq_source;
 /* Note a data file (a matrix file) the session read; its bytes enter the
- * content hash of sweeps (compiler/batch.c), so that a changed file is not
+ * content hash of sweeps (batch/batch.c), so that a changed file is not
  * served from an earlier run. */
 void rq_data_file_add(rq_session *s, const char *path);
 

@@ -807,7 +807,7 @@ rq_doc *rq_doc_load(rq_session *s, const char *path_in, const char *expect_kind,
     return doc;
 }
 
-/* ---- batch overrides (compiler/batch.c) ----------------------------------- */
+/* ---- batch overrides (compiler/override.c) ----------------------------------- */
 
 int rq_scope_set(rq_scope *sc, const char *name, const rq_node *value)
 {

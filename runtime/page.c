@@ -1,7 +1,7 @@
 /*
  * page.c — the figure list, element helpers and file writing shared by the
  * report pages of a study run (runtime/report.c) and of a batch run
- * (runtime/sweep_report.c); contracts in page.h.
+ * (batch/sweep_report.c); contracts in page.h.
  */
 #include "page.h"
 

@@ -3,7 +3,7 @@
  * figures drawn into memory, the few HTML and SVG element helpers, and the
  * writing of DIR/plots/NAME.svg and DIR/report.html.
  *
- * Used by runtime/report.c (a study run) and runtime/sweep_report.c (a
+ * Used by runtime/report.c (a study run) and batch/sweep_report.c (a
  * batch run), so a figure is named, finished, inlined and written the same
  * way in both.  Errors go to a caller's (err, errlen) buffer, as those
  * pages report them; errlen 0 means no message.

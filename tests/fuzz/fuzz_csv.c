@@ -1,6 +1,6 @@
 /*
  * fuzz_csv.c — libFuzzer target for the CSV reader of `rideq iso rate`
- * (runtime/iso_csv.c) and the streaming rater behind it.
+ * (compiler/iso_csv.c) and the streaming rater behind it.
  *
  * When the first byte is a control character (< 0x20) it selects the
  * request and the rest is the CSV: bits 0-1 the sampling rate (0: from the

@@ -1,5 +1,5 @@
 /*
- * test_matread.c — matrix files (runtime/matread.c): round trips through
+ * test_matread.c — matrix files (compiler/matread.c, runtime/matrix.c): round trips through
  * Matrix Market and MAT v5/v7.3 bit for bit, the storage variants of each
  * format, and the exact message and position of every kind of bad input.
  * Files are written into a fresh mkdtemp directory, removed at the end.

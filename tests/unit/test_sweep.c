@@ -1,5 +1,5 @@
 /*
- * test_sweep.c — the pieces of runtime/sweep.c and compiler/batch.c that do
+ * test_sweep.c — the pieces of batch/ (sample.c, sha256.c, metric.c, batch.c) that do
  * not need a whole sweep: the seeded generator against its published
  * reference outputs, the inverse normal CDF against known quantiles, Latin
  * hypercube strata, percentiles, SHA-256 against FIPS 180-4 vectors, the

@@ -1,5 +1,5 @@
 /*
- * test_sweep_report.c — runtime/sweep_report.c on synthetic batches (no
+ * test_sweep_report.c — batch/sweep_report.c on synthetic batches (no
  * model is evaluated): a 2-D grid with a failed and a missing point, a 1-D
  * list, a Latin hypercube, a population and a tuning history each write
  * report.html and their figures, the same bytes twice; a column without any
