@@ -1022,6 +1022,24 @@ typedef struct rq_overall_progress {
     double elapsed_s;
 } rq_overall_progress;
 
+/* What an overall rating will cost, made before it starts
+ * (runtime/enumerate_estimate.c; docs/overall.md): the work counted from
+ * the cabin and priced by timing its parts on the prepared plan.  The
+ * times depend on the machine; the method and the results do not. */
+typedef struct rq_overall_estimate {
+    rq_overall_method method;  /* chosen: EXHAUSTIVE or SEARCH, never AUTO */
+    const char *reason;        /* why (static text): "auto" (by exhaustive_max) or "asked for" */
+    size_t passengers;         /* N_s */
+    size_t configurations;     /* rated */
+    double distributions;      /* to evaluate, all configurations (search: expected) */
+    double fresh_solves;       /* interface systems factored from scratch (search: expected) */
+    double seconds;            /* expected wall clock on nthreads */
+    double seconds_max;        /* search: every local search at its step cap; exhaustive: = seconds */
+    double fresh_seconds;      /* measured: one fresh solve with every column */
+    double part_seconds;       /* measured: one leaf (exhaustive) or one swap evaluation (search) */
+    int nthreads;
+} rq_overall_estimate;
+
 typedef struct rq_overall_options {
     int nthreads;              /* 0: all cores; results do not depend on it */
     rq_overall_method method;
@@ -1034,6 +1052,12 @@ typedef struct rq_overall_options {
     long conf;                 /* -1: every configuration; else only this one */
     /* Called about every 0.1 s from one thread at a time (may be NULL). */
     void (*progress)(void *ctx, const rq_overall_progress *p);
+    /* Refuse (RQ_ERR_INPUT, the estimate in the message) a run whose
+     * expected wall clock exceeds this many seconds (3600); 0: no limit. */
+    double budget_s;
+    /* Called once, from the calling thread, with the method chosen and its
+     * estimate, before the work starts (or the run is refused) (may be NULL). */
+    void (*chosen)(void *ctx, const rq_overall_estimate *e);
     /* Polled between blocks of work, from the worker threads at once (it
      * must be safe to call concurrently: read an atomic or a signal flag);
      * nonzero stops the run, which then returns RQ_OK with
@@ -1052,8 +1076,8 @@ RQ_API void rq_overall_options_init(rq_overall_options *o);
  * *out owns the result (free with rq_overall_free).  RQ_ERR_NUMERIC with a
  * message in err when an interface system is singular for some distribution
  * (the message names the configuration, the frequency and the seats),
- * RQ_ERR_INPUT for an exhaustive run of more than 40 passenger seats,
- * RQ_ERR_NOMEM. */
+ * RQ_ERR_INPUT for an exhaustive run of more than 40 passenger seats or a
+ * run whose estimate exceeds o->budget_s, RQ_ERR_NOMEM. */
 RQ_API rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o, rq_overall **out, char *err,
                          size_t errlen);
 RQ_API void rq_overall_free(rq_overall *ov);
@@ -1091,6 +1115,8 @@ typedef struct rq_overall_stats {
     double setup_seconds;             /* plant receptances and the plan */
 } rq_overall_stats;
 RQ_API void rq_overall_get_stats(const rq_overall *ov, rq_overall_stats *s);
+/* The estimate made before the run (rq_overall_options.chosen). */
+RQ_API void rq_overall_get_estimate(const rq_overall *ov, rq_overall_estimate *e);
 
 /* Add the overall rating to a study's results: results.json gets the key
  * "overall", rq_results_write writes overall.csv too, the table prints the

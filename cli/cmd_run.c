@@ -23,7 +23,7 @@
 static const char usage[] =
     "usage: rideq run STUDY... [-o DIR] [--json] [--monolithic] [--occupied SEAT,...] [--threads N] [--no-report]\n"
     "                 [--set PATH=VALUE]... [--overall[=auto|exhaustive|search]] [--restarts N] [--samples N]\n"
-    "                 [--seed N]";
+    "                 [--seed N] [--overall-budget SECONDS]";
 
 static int parse_occupied(const rq_study *st, const char *list, unsigned char *occ)
 {
@@ -76,7 +76,7 @@ static int catch_sigint(struct sigaction *old)
 
 static void hms(double s, char *buf, size_t n)
 {
-    if (!(s >= 0) || s > 360000) {
+    if (!(s >= 0) || s > 360000 * 3) {
         snprintf(buf, n, "--:--");
         return;
     }
@@ -94,6 +94,41 @@ static void show_progress(void *ctx, const rq_overall_progress *p)
     fprintf(stderr, "\roverall rating (%s): %5.1f %%  %.4g M distributions  %.3g M/s  ETA %s   ", p->what,
             100 * p->fraction, p->distributions / 1e6, rate / 1e6, eta);
     fflush(stderr);
+}
+
+/* A duration to read: "0.42 s", "12:05", "3:02:10", "41 days", "2.1e+03 years". */
+static void duration(double s, char *buf, size_t n)
+{
+    if (s < 60) snprintf(buf, n, "%.2g s", s);
+    else if (s < 86400 * 3) hms(s, buf, n);
+    else if (s < 3.15576e7 * 3) snprintf(buf, n, "%.0f days", s / 86400);
+    else snprintf(buf, n, "%.2g years", s / 3.15576e7);
+}
+
+/* The method of the overall rating and its estimate, on stderr before the
+ * work starts: on a terminal, or when it takes 10 s or more. */
+typedef struct choice_ctx {
+    int tty;
+    size_t exhaustive_max;
+} choice_ctx;
+
+static void show_choice(void *ctx, const rq_overall_estimate *e)
+{
+    const choice_ctx *c = ctx;
+    if (!c->tty && e->seconds < 10) return;
+    char t[32], tmax[32];
+    duration(e->seconds, t, sizeof t);
+    duration(e->seconds_max, tmax, sizeof tmax);
+    int ex = e->method == RQ_OVERALL_EXHAUSTIVE;
+    fprintf(stderr, "overall rating: %s", ex ? "exhaustive" : "search, not exhaustive");
+    if (!strcmp(e->reason, "auto"))
+        fprintf(stderr, " (auto: %zu passenger seat%s, %s %zu)", e->passengers, e->passengers == 1 ? "" : "s",
+                ex ? "at most" : "more than", c->exhaustive_max);
+    else fprintf(stderr, " (%s)", e->reason);
+    fprintf(stderr, ", %zu configuration%s: %.4g distributions, about %s", e->configurations,
+            e->configurations == 1 ? "" : "s", e->distributions, t);
+    if (e->seconds_max > 1.5 * e->seconds) fprintf(stderr, " (at most %s)", tmax);
+    fprintf(stderr, " on %d thread%s\n", e->nthreads, e->nthreads == 1 ? "" : "s");
 }
 
 static int parse_count(const char *opt, const char *v, double max, unsigned long long *out)
@@ -182,7 +217,11 @@ int rq_cmd_run(int argc, char **argv)
                    "                      on with evaluate: {overall: true} in the study\n"
                    "  --restarts N        search: local searches per passenger count and goal (16)\n"
                    "  --samples N         search: random distributions per count for mean/std (256)\n"
-                   "  --seed N            search: seed of the random starts and samples\n\n"
+                   "  --seed N            search: seed of the random starts and samples\n"
+                   "  --overall-budget S  refuse an overall rating estimated to take longer than S\n"
+                   "                      seconds (3600; 0: no limit); the method chosen and its\n"
+                   "                      estimate are printed before it starts (on a terminal, or\n"
+                   "                      when it is 10 s or more)\n\n"
                    "On a terminal the overall rating shows its progress; Ctrl-C stops it without\n"
                    "writing or replacing any result file (exit status 130).\n\n"
                    "A study with sweep: or population: runs as `rideq sweep`, one with optimize:\n"
@@ -236,6 +275,13 @@ int rq_cmd_run(int argc, char **argv)
             if (opt[2] == 'r') oo.restarts = (unsigned)(n ? n : 1);
             else if (opt[3] == 'a') oo.samples = (unsigned)(n ? n : 1);
             else oo.seed = n;
+        } else if (!strcmp(a, "--overall-budget") || !strncmp(a, "--overall-budget=", 17)) {
+            const char *v = rq_cli_optval(argc, argv, &i, "--overall-budget", usage);
+            double d;
+            if (!v) return 2;
+            if (rq_cli_parse_double(v, &d) || !(d >= 0) || d > 1e12)
+                return rq_cli_usage_error(usage, "--overall-budget needs seconds (0: no limit), got '%s'", v);
+            oo.budget_s = d;
         } else if (a[0] == '-' && a[1]) {
             return rq_cli_usage_error(usage, "unknown option '%s'", a);
         } else {
@@ -341,6 +387,9 @@ int rq_cmd_run(int argc, char **argv)
         oo.nthreads = nthreads;
         oo.progress = tty ? show_progress : NULL;
         oo.stop = stop_requested;
+        choice_ctx cc = {tty, oo.exhaustive_max};
+        oo.chosen = show_choice;
+        oo.ctx = &cc;
         rc = rq_overall_run(st, &oo, &ov, err, sizeof err);
         if (tty) fprintf(stderr, "\r%100s\r", "");
         if (rc != RQ_OK) {

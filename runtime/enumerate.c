@@ -109,20 +109,60 @@ void rq_overall_options_init(rq_overall_options *o)
     o->samples = 256;
     o->seed = 20240521ull;
     o->conf = -1;
+    o->budget_s = 3600;
 }
 
-/* The method of o for a cabin of npass passenger seats; RQ_ERR_INPUT when
- * an exhaustive run is out of reach. */
-static rq_status choose_method(const rq_overall_options *o, size_t npass, rq_overall_method *method, char *err,
-                               size_t errlen)
+/* The method of o for a cabin of npass passenger seats, and why (static
+ * text); RQ_ERR_INPUT when an exhaustive run is out of reach. */
+static rq_status choose_method(const rq_overall_options *o, size_t npass, rq_overall_method *method,
+                               const char **why, char *err, size_t errlen)
 {
     *method = o->method;
-    if (*method == RQ_OVERALL_AUTO) *method = npass <= o->exhaustive_max ? RQ_OVERALL_EXHAUSTIVE : RQ_OVERALL_SEARCH;
+    *why = "asked for";
+    if (*method == RQ_OVERALL_AUTO) {
+        *method = npass <= o->exhaustive_max ? RQ_OVERALL_EXHAUSTIVE : RQ_OVERALL_SEARCH;
+        *why = "auto";
+    }
     if (*method == RQ_OVERALL_EXHAUSTIVE && npass > EXHAUSTIVE_LIMIT) {
         snprintf(err, errlen,
                  "an exhaustive overall rating of %zu passenger seats (2^%zu distributions) is out of reach; "
                  "use the search",
                  npass, npass);
+        return RQ_ERR_INPUT;
+    }
+    return RQ_OK;
+}
+
+/* A duration for a message: seconds, minutes, hours, days or years. */
+static void span(double s, char *buf, size_t n)
+{
+    if (s < 120) snprintf(buf, n, "%.2g s", s);
+    else if (s < 7200) snprintf(buf, n, "%.3g min", s / 60);
+    else if (s < 172800) snprintf(buf, n, "%.3g h", s / 3600);
+    else if (s < 3.15576e7 * 2) snprintf(buf, n, "%.3g days", s / 86400);
+    else snprintf(buf, n, "%.3g years", s / 3.15576e7);
+}
+
+/* The estimate of the chosen method: told to o->chosen, and a refusal when
+ * it is over o->budget_s. */
+static rq_status estimate(const plan *p, const rq_overall_options *o, rq_overall_method method, const char *why,
+                          size_t nconf, size_t first, rq_overall_estimate *e, char *err, size_t errlen)
+{
+    rq_status rc = rq_enum_estimate(p, o, method, nconf, first, e, err, errlen);
+    if (rc != RQ_OK) return rc;
+    e->reason = why;
+    if (o->chosen) o->chosen(o->ctx, e);
+    if (o->budget_s > 0 && e->seconds > o->budget_s) {
+        char t[32], b[32];
+        span(e->seconds, t, sizeof t);
+        span(o->budget_s, b, sizeof b);
+        snprintf(err, errlen,
+                 "the overall rating of %zu passenger seats by the %s would take about %s "
+                 "(%.3g distributions, %zu configuration%s, %d thread%s), over the budget of %s; "
+                 "raise the budget%s",
+                 p->npass, method == RQ_OVERALL_EXHAUSTIVE ? "exhaustive enumeration" : "search", t,
+                 e->distributions, nconf, nconf == 1 ? "" : "s", e->nthreads, e->nthreads == 1 ? "" : "s", b,
+                 method == RQ_OVERALL_EXHAUSTIVE ? " or use the search" : " or lower the search's restarts and samples");
         return RQ_ERR_INPUT;
     }
     return RQ_OK;
@@ -180,11 +220,15 @@ rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o_in, rq_
     if (rc != RQ_OK) goto done;
     if ((rc = rq_enum_plan_new(st, ifc, want, &p, err, errlen)) != RQ_OK) goto done;
     double t1 = rq_enum_now();
-    if ((rc = choose_method(o, p->npass, &method, err, errlen)) != RQ_OK) goto done;
+    const char *why;
+    if ((rc = choose_method(o, p->npass, &method, &why, err, errlen)) != RQ_OK) goto done;
     rc = RQ_ERR_NOMEM;
     if (!(ov = overall_new(p, nconf))) goto done;
     for (size_t c = 0, k = 0; c < st->nconf; c++)
         if (want[c]) ov->conf[k++] = c;
+    if (nconf && (rc = estimate(p, o, method, why, nconf, ov->conf[0], &ov->estimate, err, errlen)) != RQ_OK)
+        goto done;
+    t1 = rq_enum_now();
     ov->exhaustive = method == RQ_OVERALL_EXHAUSTIVE;
     if ((rc = overall_rate(p, o, ov, t0, t1, err, errlen)) != RQ_OK) goto done;
     *out = ov;
@@ -211,6 +255,7 @@ void rq_overall_get_row(const rq_overall *ov, size_t k, size_t n_p, rq_overall_r
 }
 
 void rq_overall_get_stats(const rq_overall *ov, rq_overall_stats *s) { *s = ov->stats; }
+void rq_overall_get_estimate(const rq_overall *ov, rq_overall_estimate *e) { *e = ov->estimate; }
 
 /* ---- internal: direct solves and the long Gray-code run ----------------------- */
 

@@ -239,6 +239,22 @@ typedef struct accum {
 
 void rq_enum_accum_add(accum *A, double n, double mean, double m2);
 
+/* ---- the search's parts (enumerate_search.c) and the estimate ---------------- */
+
+/* PI after moving the passenger of passenger seat i to the empty seat j of
+ * S, without changing S (two updates of the response and of seat j's
+ * columns into scr: 4 nh nrows + 2 kmax nrows doubles); occ is restored.
+ * 0 in *ok when a capacitance matrix is too ill-conditioned. */
+double rq_enum_swap_eval(const plan *p, const state *S, size_t i, size_t j, unsigned char *occ, work *w, double *scr,
+                         int *ok);
+
+/* The cost of rating nconf configurations of p by method (never AUTO),
+ * priced by timing its parts on configuration first_conf
+ * (enumerate_estimate.c).  RQ_ERR_NUMERIC or RQ_ERR_NOMEM from the timed
+ * solves, the message in err. */
+rq_status rq_enum_estimate(const plan *p, const rq_overall_options *o, rq_overall_method method, size_t nconf,
+                           size_t first_conf, rq_overall_estimate *e, char *err, size_t errlen);
+
 /* ---- the result (enumerate.c) ------------------------------------------------- */
 
 struct rq_overall {
@@ -249,6 +265,7 @@ struct rq_overall {
     rq_overall_row *row;       /* nconf * (npass + 1) */
     unsigned char *seats;      /* 2 per row, nseats each */
     rq_overall_stats stats;
+    rq_overall_estimate estimate; /* made before the run */
 };
 
 /* C(n, k) as a double, rounded. */

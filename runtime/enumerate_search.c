@@ -156,11 +156,8 @@ static int seat_h(const plan *p, size_t j, size_t h, const double *const *yr, co
     return 0;
 }
 
-/* PI after moving the passenger of seat i to the empty seat j, without
- * changing S (two updates of the response and of seat j's columns).  0 in
- * *ok when a capacitance matrix is too ill-conditioned. */
-static double swap_eval(const plan *p, const state *S, size_t i, size_t j, unsigned char *occ, work *w, double *scr,
-                        int *ok)
+double rq_enum_swap_eval(const plan *p, const state *S, size_t i, size_t j, unsigned char *occ, work *w, double *scr,
+                         int *ok)
 {
     size_t nr = p->nrows, nh = p->nh, kj = p->ks[j], cj0 = p->cstart[j], K = rq_enum_kmax(p);
     double *r1r = scr, *r1i = scr + nh * nr, *r2r = scr + 2 * nh * nr, *r2i = scr + 3 * nh * nr;
@@ -269,7 +266,7 @@ static rq_status try_move(seeker *k, const state *S, const state *T, size_t i, s
 {
     unsigned char *occ = k->occ;
     int ok;
-    *v = swap_eval(k->p, S, i, j, occ, k->w, k->job->scratch[k->wid], &ok);
+    *v = rq_enum_swap_eval(k->p, S, i, j, occ, k->w, k->job->scratch[k->wid], &ok);
     if (!ok) {
         occ[i] = 0;
         occ[j] = 1;
