@@ -158,6 +158,16 @@ RQ_API void rq_atomic_abort(rq_atomic *a);
 RQ_API rq_status rq_output_check(const char *path, size_t ninputs, const char *const *inputs, char *err,
                                  size_t errlen);
 
+/* The names a command writes in its result directory, NULL-terminated
+ * (static): "run" (results.json, seats.csv, overall.csv, report.html,
+ * results.partial.json, plots), "sweep" (also a population's files, the
+ * manifest, points/) and "optimize"; NULL for another command. */
+RQ_API const char *const *rq_output_names(const char *command);
+/* rq_output_check of the directory dir and of every name command writes
+ * in it (rq_output_names) against the inputs. */
+RQ_API rq_status rq_outdir_check(const char *dir, const char *command, size_t ninputs, const char *const *inputs,
+                                 char *err, size_t errlen);
+
 /* A result directory written as one set (rideq run -o DIR): results,
  * CSV, report and plots are written into a staging directory
  * (DIR/.rideq-staging-PID) and made visible together by rq_outset_commit:

@@ -15,8 +15,9 @@
  * parallel.  Points are not cached on disk (an optimisation evaluates
  * thousands of cheap points; writing each durably would cost more than
  * computing it).  Outputs: optimize.json (the
- * optimum, the evaluations used, the stop reason, the history) and
- * optimize-history.csv.  Only this file includes <nlopt.h>.
+ * optimum, the evaluations used, the stop reason, the history),
+ * optimize-history.csv and the report, written as one result set
+ * (rq_outset_*: staged, made visible together, the directory locked).  Only this file includes <nlopt.h>.
  */
 #include <errno.h>
 #include <math.h>
@@ -236,15 +237,14 @@ rq_status rq_optimize_run(const rq_batch *b, const char *dir, const rq_batch_opt
     double x[RQ_OPT_MAX_VARS];
     nlopt_opt opt = NULL;
     rq_status rc = RQ_ERR_NOMEM;
-    size_t plen = strlen(dir) + 16;
-    char *pdir = rq_malloc(plen);
-    if (!c.param || !c.vals || !c.fj || !pdir) goto done;
-    snprintf(pdir, plen, "%s", dir);
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-        snprintf(err, errlen, "%s: cannot create the directory: %s", dir, strerror(errno));
-        rc = RQ_ERR_IO;
+    rq_outset *set = NULL;
+    if (!c.param || !c.vals || !c.fj) goto done;
+    /* the directory's lock first: a second writer is refused before any work */
+    if (!(set = rq_outset_begin(dir, err, errlen))) {
+        rc = errno == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
         goto done;
     }
+    const char *stage = rq_outset_dir(set);
     for (size_t k = 0; k < n; k++) c.param[k] = b->var[k];
     for (size_t k = 0; k < b->nover_params; k++) c.param[n + k] = b->over_param[k];
     opt = nlopt_create(b->method == RQ_OPT_COBYLA ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, (unsigned)n);
@@ -277,28 +277,29 @@ rq_status rq_optimize_run(const rq_batch *b, const char *dir, const rq_batch_opt
     rep->evaluations = c.evals;
     rep->points = c.points;
     rep->stop = stop_reason(r);
-    if (write_outputs(&c, dir, x, rep->f, rep->stop) != 0) {
+    if (write_outputs(&c, stage, x, rep->f, rep->stop) != 0) {
         snprintf(err, errlen, "%s: cannot write optimize.json: %s", dir, strerror(errno));
         rc = RQ_ERR_IO;
         goto done;
     }
     if (!o->no_report) {
         char rerr[512];
-        rq_status rr = rq_optimize_report_write(b, c.nhist, c.hx, c.hf, x, rep->f, rep->stop, c.evals, dir, rerr,
-                                                sizeof rerr);
+        rq_status rr = rq_optimize_report_write(b, c.nhist, c.hx, c.hf, x, rep->f, rep->stop, c.evals, stage,
+                                                rerr, sizeof rerr);
         if (rr != RQ_OK) {
             snprintf(err, errlen, "%s: cannot write the report: %s", dir, rerr);
             rc = rr;
             goto done;
         }
     }
-    rc = RQ_OK;
+    rc = rq_outset_commit(set, err, errlen);
+    set = NULL;
 done:
+    rq_outset_abort(set);
     clock_gettime(CLOCK_MONOTONIC, &t1);
     rep->seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     nlopt_destroy(opt);
     pthread_mutex_destroy(&c.mu);
-    rq_free(pdir);
     rq_free(c.param);
     rq_free(c.vals);
     rq_free(c.fj);

@@ -1,7 +1,10 @@
 /*
  * studies.c — many studies in one call (`rideq batch`): each study in a
  * session of its own, on the shared pool, its results in a directory named
- * after it; a study that fails does not stop the others.
+ * after it, written as one result set (rq_outset_*) and refused when it
+ * would write over a file the study read; a study with sweep: or
+ * population: runs as a sweep, one with optimize: as an optimisation.  A
+ * study that fails does not stop the others.
  */
 #include <errno.h>
 #include <math.h>
@@ -45,6 +48,74 @@ static char *diag_text(rq_session *s)
     return buf;
 }
 
+/* Refuse (RQ_ERR_INPUT, the message in err) a result directory that
+ * would write over a file the study read. */
+static rq_status check_dir(rq_session *s, const char *dir, const char *command, char *err, size_t errlen)
+{
+    size_t n = rq_session_file_count(s);
+    const char **in = rq_malloc_array(n + 1, sizeof *in);
+    if (!in) return RQ_ERR_NOMEM;
+    for (size_t k = 0; k < n; k++) in[k] = rq_session_file(s, k);
+    rq_status rc = rq_outdir_check(dir, command, n, in, err, errlen);
+    rq_free(in);
+    return rc;
+}
+
+/* A plain study, its results written as one set into dir (as `rideq run
+ * --no-report` does). */
+static rq_status plain_study(rq_session *s, const char *path, const char *dir, char *err, size_t errlen)
+{
+    rq_study *st = NULL;
+    rq_results *r = NULL;
+    rq_outset *set = NULL;
+    rq_status rc = rq_study_load(s, path, &st);
+    if (rc == RQ_OK) rc = check_dir(s, dir, "run", err, errlen);
+    if (rc == RQ_OK) {
+        rq_run_options ro;
+        rq_run_options_init(&ro);
+        ro.nthreads = 1;
+        rc = rq_study_run(st, &ro, &r, err, errlen);
+    }
+    if (rc == RQ_OK && !(set = rq_outset_begin(dir, err, errlen))) rc = errno == ENOMEM ? RQ_ERR_NOMEM : RQ_ERR_IO;
+    if (rc == RQ_OK && (rc = rq_results_write(r, rq_outset_dir(set))) != RQ_OK)
+        snprintf(err, errlen, "%s: cannot write the results: %s", dir, strerror(errno));
+    if (rc == RQ_OK) {
+        rc = rq_outset_commit(set, err, errlen);
+        set = NULL;
+    }
+    rq_outset_abort(set);
+    rq_results_free(r);
+    rq_study_free(st);
+    return rc;
+}
+
+/* A study with sweep:, population: or optimize: (the last when optimize). */
+static rq_status batch_study(rq_session *s, const char *path, const char *dir, int optimize, char *err,
+                             size_t errlen)
+{
+    rq_batch *b = NULL;
+    rq_status rc = rq_batch_load(s, path, &b);
+    if (rc == RQ_OK) rc = check_dir(s, dir, optimize ? "optimize" : "sweep", err, errlen);
+    if (rc == RQ_OK) {
+        rq_batch_options o;
+        rq_batch_options_init(&o);
+        o.nthreads = 1;
+        if (optimize) {
+            rq_optimize_report rep;
+            rc = rq_optimize_run(b, dir, &o, &rep, err, errlen);
+        } else {
+            rq_batch_report rep;
+            rc = rq_sweep_run(b, dir, &o, &rep, err, errlen);
+            if (rc == RQ_OK && rep.failed) {
+                snprintf(err, errlen, "%zu of %zu points failed (see %s/sweep.json)", rep.failed, rep.points, dir);
+                rc = RQ_ERR_NUMERIC;
+            }
+        }
+    }
+    rq_batch_free(b);
+    return rc;
+}
+
 static void run_study(size_t i, void *ctx)
 {
     many *m = ctx;
@@ -59,37 +130,12 @@ static void run_study(size_t i, void *ctx)
         rc = RQ_ERR_INPUT;
         goto done;
     }
-    if (rq_map_get(raw, "sweep") || rq_map_get(raw, "population")) {
-        rq_batch *b = NULL;
-        if ((rc = rq_batch_load(s, path, &b)) == RQ_OK) {
-            rq_batch_options o;
-            rq_batch_options_init(&o);
-            o.nthreads = 1;
-            rq_batch_report rep;
-            rc = rq_sweep_run(b, dir, &o, &rep, err, sizeof err);
-            if (rc == RQ_OK && rep.failed) {
-                snprintf(err, sizeof err, "%zu of %zu points failed (see %s/sweep.json)", rep.failed, rep.points, dir);
-                rc = RQ_ERR_NUMERIC;
-            }
-        }
-        rq_batch_free(b);
-    } else {
-        rq_study *st = NULL;
-        rq_results *r = NULL;
-        if ((rc = rq_study_load(s, path, &st)) == RQ_OK) {
-            rq_run_options ro;
-            rq_run_options_init(&ro);
-            ro.nthreads = 1;
-            rc = rq_study_run(st, &ro, &r, err, sizeof err);
-            if (rc == RQ_OK && rq_mkdir_p(dir) != 0) rc = RQ_ERR_IO;
-            if (rc == RQ_OK && (rc = rq_results_write(r, dir)) != RQ_OK)
-                snprintf(err, sizeof err, "%s: cannot write the results: %s", dir, strerror(errno));
-            else if (rc == RQ_ERR_IO && !err[0])
-                snprintf(err, sizeof err, "%s: cannot create the directory: %s", dir, strerror(errno));
-        }
-        rq_results_free(r);
-        rq_study_free(st);
-    }
+    if (rq_map_get(raw, "sweep") || rq_map_get(raw, "population"))
+        rc = batch_study(s, path, dir, 0, err, sizeof err);
+    else if (rq_map_get(raw, "optimize"))
+        rc = batch_study(s, path, dir, 1, err, sizeof err);
+    else
+        rc = plain_study(s, path, dir, err, sizeof err);
 done:
     m->status[i] = rc;
     m->message[i] = NULL;

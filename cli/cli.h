@@ -62,10 +62,8 @@ int rq_cli_finish(rq_session *s);
  * that is empty, the filesystem root, or a file s has read (rq_output_check
  * over rq_session_file); 0 when it may be written. */
 int rq_cli_check_output(const rq_session *s, const char *path);
-/* The same for an output directory and each of names (NULL-terminated,
- * relative to dir) the command writes there. */
-int rq_cli_check_outdir(const rq_session *s, const char *dir, const char *const *names);
-/* What `rideq run` writes in its directory. */
-extern const char *const rq_cli_run_outputs[];
+/* The same for an output directory and each name command ("run", "sweep",
+ * "optimize") writes there (rq_outdir_check). */
+int rq_cli_check_outdir(const rq_session *s, const char *dir, const char *command);
 
 #endif

@@ -335,7 +335,7 @@ int rq_cmd_run(int argc, char **argv)
      * locked before the (possibly long) run, so that a second writer into
      * it is refused at once instead of after its work */
     if (st && !outdir) outdir = dflt = default_outdir(file);
-    if (st && (!outdir || rq_cli_check_outdir(s, outdir, rq_cli_run_outputs) != 0)) status = 2;
+    if (st && (!outdir || rq_cli_check_outdir(s, outdir, "run") != 0)) status = 2;
     rq_session_free(s);
     unsigned char *occ = NULL;
     if (st && !status && occupied) {

@@ -76,11 +76,6 @@ static int parse_common(int argc, char **argv, int i, const char *use, const cha
     return -2;
 }
 
-/* What a sweep writes in its directory (batch/manifest.c, point.c). */
-static const char *const sweep_outputs[] = {"sweep.csv", "sweep.json", "population.csv", "population.json",
-                                            "manifest.json", "optimize.json", "optimize.csv", "report.html", "points",
-                                            "plots", NULL};
-
 /* Load the batch study, its diagnostics printed; NULL with *code the exit
  * status (1 when no session or name could be made, else the diagnostics'
  * or 2).  The output directory is out, or when NULL the default (*dflt,
@@ -100,7 +95,7 @@ static rq_batch *load_batch(const char *study, const char *out, char **dflt, int
     }
     rq_status st = rq_batch_load(s, study, &b);
     int rc = rq_cli_finish(s);
-    if (st == RQ_OK && rq_cli_check_outdir(s, dir, sweep_outputs) != 0) {
+    if (st == RQ_OK && rq_cli_check_outdir(s, dir, rq_batch_has_optimize(b) ? "optimize" : "sweep") != 0) {
         rq_batch_free(b);
         b = NULL;
         st = RQ_ERR_INPUT;
@@ -263,7 +258,9 @@ int rq_cmd_batch(int argc, char **argv)
         if (rq_cli_is_help(argv[i])) {
             printf("%s\n\nEvaluate many studies at once, --jobs N at a time (default: all cores), each into\n"
                    "DIR/NAME (NAME: the file name without .yaml): a study with sweep: or population: runs\n"
-                   "it, any other writes results.json and seats.csv like 'rideq run'.  A study that fails\n"
+                   "it, one with optimize: optimizes, any other writes results.json and seats.csv like\n"
+                   "'rideq run --no-report'; each DIR/NAME is written as one set, locked while it is\n"
+                   "written, and never over a file the study read.  A study that fails\n"
                    "is reported and does not stop the others; the exit status is 0 when all succeeded,\n"
                    "1 when some failed (their count is printed), 2 for usage errors.\n",
                    busage);
@@ -293,13 +290,16 @@ int rq_cmd_batch(int argc, char **argv)
         free(paths);
         return 2;
     }
-    for (size_t i = 0; i < np; i++) /* DIR/NAME must be unique */
+    for (size_t i = 0; i < np; i++) /* DIR/NAME must be unique (NAME: the file name up to its last dot) */
         for (size_t j = 0; j < i; j++) {
             const char *a = strrchr(paths[i], '/'), *b = strrchr(paths[j], '/');
             a = a ? a + 1 : paths[i];
             b = b ? b + 1 : paths[j];
-            if (!strcmp(a, b)) {
-                fprintf(stderr, "rideq batch: %s and %s would both write %s/%s; rename one\n", paths[j], paths[i], out, a);
+            const char *da = strrchr(a, '.'), *db = strrchr(b, '.');
+            size_t na = da && da != a ? (size_t)(da - a) : strlen(a), nb = db && db != b ? (size_t)(db - b) : strlen(b);
+            if (na == nb && !strncmp(a, b, na)) {
+                fprintf(stderr, "rideq batch: %s and %s would both write %s/%.*s; rename one\n", paths[j], paths[i],
+                        out, (int)na, a);
                 free(paths);
                 return 2;
             }

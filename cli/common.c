@@ -254,20 +254,19 @@ int rq_cli_check_output(const rq_session *s, const char *path)
     return 2;
 }
 
-const char *const rq_cli_run_outputs[] = {"results.json", "seats.csv", "overall.csv", "report.html",
-                                          "results.partial.json", "plots", NULL};
-
-int rq_cli_check_outdir(const rq_session *s, const char *dir, const char *const *names)
+int rq_cli_check_outdir(const rq_session *s, const char *dir, const char *command)
 {
-    if (rq_cli_check_output(s, dir)) return 2;
-    for (size_t k = 0; names && names[k]; k++) {
-        size_t n = strlen(dir) + strlen(names[k]) + 2;
-        char *p = malloc(n);
-        if (!p) return 2;
-        snprintf(p, n, "%s/%s", dir, names[k]);
-        int st = rq_cli_check_output(s, p);
-        free(p);
-        if (st) return st;
+    size_t n = s ? rq_session_file_count(s) : 0;
+    const char **in = malloc((n + 1) * sizeof *in);
+    if (!in) {
+        fprintf(stderr, "rideq: error: out of memory\n");
+        return 2;
     }
-    return 0;
+    for (size_t k = 0; k < n; k++) in[k] = rq_session_file(s, k);
+    char err[PATH_MAX + 512];
+    rq_status rc = rq_outdir_check(dir, command, n, in, err, sizeof err);
+    free(in);
+    if (rc == RQ_OK) return 0;
+    fprintf(stderr, "rideq: error: %s\n", err);
+    return 2;
 }

@@ -159,6 +159,40 @@ rq_status rq_output_check(const char *path, size_t ninputs, const char *const *i
     return rc;
 }
 
+static const char *const run_names[] = {"results.json", "seats.csv", "overall.csv", "report.html",
+                                        "results.partial.json", "plots", NULL};
+static const char *const sweep_names[] = {"sweep.csv", "sweep.json", "population.csv", "population.json",
+                                          "manifest.json", "report.html", "points", "plots", NULL};
+static const char *const optimize_names[] = {"optimize.json", "optimize-history.csv", "report.html", "plots", NULL};
+
+const char *const *rq_output_names(const char *command)
+{
+    if (!command) return NULL;
+    if (!strcmp(command, "run")) return run_names;
+    if (!strcmp(command, "sweep")) return sweep_names;
+    if (!strcmp(command, "optimize")) return optimize_names;
+    return NULL;
+}
+
+rq_status rq_outdir_check(const char *dir, const char *command, size_t ninputs, const char *const *inputs,
+                          char *err, size_t errlen)
+{
+    rq_status rc = rq_output_check(dir, ninputs, inputs, err, errlen);
+    const char *const *names = rq_output_names(command);
+    for (size_t k = 0; rc == RQ_OK && names && names[k]; k++) {
+        size_t n = strlen(dir) + strlen(names[k]) + 2;
+        char *p = malloc(n);
+        if (!p) {
+            snprintf(err, errlen, "out of memory");
+            return RQ_ERR_NOMEM;
+        }
+        snprintf(p, n, "%s/%s", dir, names[k]);
+        rc = rq_output_check(p, ninputs, inputs, err, errlen);
+        free(p);
+    }
+    return rc;
+}
+
 /* ---- a result directory as one set ------------------------------------- */
 
 #define LOCK_NAME ".rideq-lock"

@@ -1,12 +1,14 @@
 # `rideq batch`: several studies in parallel, a broken one reported without
 # stopping the others (exit 1, the count printed), the same bytes whatever
-# --jobs, and a plain study's results equal to `rideq run`'s.
+# --jobs (a plain study, a small optimisation, a sweep), and a plain study's
+# results equal to `rideq run`'s.
 set -eu
 R=${RIDEQ:-build/rideq}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 printf 'rideq: 1\nkind: study\nuse: %s/examples/helicopter/study.yaml\nparams: {m_msa: 99x}\n' "$PWD" > "$T/broken.yaml"
-cp tests/cli/data/den-hartog/study.yaml tests/cli/data/den-hartog/batch-dh.yaml
+sed -e 's/steps: 121/steps: 11/' -e 's/max_evaluations: 150/max_evaluations: 12/' tests/cli/data/den-hartog/study.yaml \
+  > tests/cli/data/den-hartog/batch-dh.yaml
 trap 'rm -rf "$T" tests/cli/data/den-hartog/batch-dh.yaml' EXIT
 cat > "$T/small-sweep.yaml" <<EOF
 rideq: 1
@@ -26,7 +28,7 @@ grep -q "broken.yaml:4:19: error: unexpected 'x' after a number" "$T/j2.err"
 grep -q "FAILED $T/broken.yaml (bad input)" "$T/j2.err"
 "$R" batch examples/helicopter/study.yaml tests/cli/data/den-hartog/batch-dh.yaml "$T/small-sweep.yaml" \
   -o "$T/j1" --jobs 1 --quiet
-for f in study/results.json study/seats.csv batch-dh/results.json small-sweep/sweep.csv small-sweep/sweep.json; do
+for f in study/results.json study/seats.csv batch-dh/optimize.json batch-dh/optimize-history.csv small-sweep/sweep.csv small-sweep/sweep.json; do
   cmp "$T/j1/$f" "$T/j2/$f"
 done
 [ ! -e "$T/j2/broken" ]
