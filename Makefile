@@ -10,6 +10,10 @@ MANDIR   ?= $(DATADIR)/man
 CC       ?= cc
 OPT      ?= -O2 -g
 SANITIZE ?=
+# the Python package (python/rideq) goes where Debian's python3 finds it
+PYTHON   ?= /usr/bin/python3
+PYVER     = $(shell $(PYTHON) -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null)
+PYTHONDIR ?= $(if $(filter /usr,$(PREFIX)),$(PREFIX)/lib/python3/dist-packages,$(PREFIX)/lib/python$(PYVER)/dist-packages)
 VERSION  := $(shell sed -n 's/^\#define RIDEQ_VERSION "\(.*\)"/\1/p' rideq.h)
 comma    := ,
 
@@ -176,11 +180,14 @@ install: all $(BUILD)/rideq.pc
 	install -m 644 $(BUILD)/rideq.pc $(DESTDIR)$(LIBDIR)/pkgconfig/rideq.pc
 	install -m 644 $(SCHEMAS) $(DESTDIR)$(DATADIR)/rideq/schemas/
 	install -m 644 docs/rideq.1 $(DESTDIR)$(MANDIR)/man1/rideq.1
+	install -d $(DESTDIR)$(PYTHONDIR)/rideq
+	install -m 644 python/rideq/*.py $(DESTDIR)$(PYTHONDIR)/rideq/
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/rideq $(DESTDIR)$(LIBDIR)/librideq.a $(DESTDIR)$(LIBDIR)/librideq.so* \
 	  $(DESTDIR)$(INCDIR)/rideq.h $(DESTDIR)$(LIBDIR)/pkgconfig/rideq.pc $(DESTDIR)$(MANDIR)/man1/rideq.1
 	rm -rf $(DESTDIR)$(DATADIR)/rideq
+	rm -rf $(DESTDIR)$(PYTHONDIR)/rideq
 
 clean:
 	rm -rf build

@@ -11,6 +11,11 @@ set -e
 what=${1:-build}
 build_pkgs="pkg-config libyaml-dev libopenblas-dev liblapacke-dev libmatio-dev libnlopt-dev"
 test_pkgs="libcmocka-dev python3 python3-jsonschema python3-yaml parallel libxml2-utils chromium fonts-dejavu-core"
+# the Python package and its tests (tests/cli/python*.sh, docs/python.md):
+# NumPy at run time; SciPy, matplotlib, pip, setuptools and Octave for the
+# tutorial, the offline pip install and the Octave note (Octave installs
+# in about a minute here)
+test_pkgs="$test_pkgs python3-numpy python3-scipy python3-matplotlib python3-pip python3-setuptools octave"
 fuzz_pkgs="clang libclang-rt-dev"
 leak_pkgs="valgrind"
 bench_py_pkgs="python3 python3-numpy python3-scipy python3-yaml"

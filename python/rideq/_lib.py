@@ -7,10 +7,10 @@ Python threads runs in parallel.
 
 Where the library is found, first hit wins:
   1. $RIDEQ_LIB, the path of a librideq.so;
-  2. installed layout: the package in PREFIX/lib/python3/dist-packages/rideq
-     and the library in PREFIX/lib (librideq.so.0);
-  3. source tree: the package in python/rideq of a checkout and the library
-     in its build/ (build/librideq.so);
+  2. source tree: the package in python/rideq of a checkout (rideq.h one
+     directory up) and the library in its build/ (build/librideq.so);
+  3. installed layout: the package in PREFIX/lib/python3/dist-packages/rideq
+     (or python3.X) and the library in PREFIX/lib (librideq.so.0);
   4. the system's dynamic loader (librideq.so.0, e.g. with LD_LIBRARY_PATH).
 """
 import ctypes
@@ -26,11 +26,13 @@ def _candidates():
     if env:
         return [env]
     out = []
-    # PREFIX/lib/python3/dist-packages/rideq -> PREFIX/lib
-    libdir = os.path.normpath(os.path.join(_here, "..", "..", ".."))
-    out.append(os.path.join(libdir, "librideq.so.0"))
-    # CHECKOUT/python/rideq -> CHECKOUT/build
-    out.append(os.path.normpath(os.path.join(_here, "..", "..", "build", "librideq.so")))
+    # CHECKOUT/python/rideq -> CHECKOUT/build/librideq.so (a source tree:
+    # rideq.h beside python/)
+    checkout = os.path.normpath(os.path.join(_here, "..", ".."))
+    if os.path.isfile(os.path.join(checkout, "rideq.h")):
+        out.append(os.path.join(checkout, "build", "librideq.so"))
+    # PREFIX/lib/python3/dist-packages/rideq (or python3.X) -> PREFIX/lib
+    out.append(os.path.join(os.path.normpath(os.path.join(_here, "..", "..", "..")), "librideq.so.0"))
     return out
 
 
