@@ -87,9 +87,15 @@ class Error(Exception):
         return self.message
 
 
+Error.__module__ = "rideq"
+
+
 class NumericError(Error):
     """A computation could not give trustworthy numbers (status 1): a
     singular interface system, an undamped pole on a frequency asked for."""
+
+
+NumericError.__module__ = "rideq"
 
 
 def _diagnostic(sp, i):
