@@ -172,3 +172,38 @@ class TestLoad(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestNumericFailure(unittest.TestCase):
+    D = "tests/cli/data/numeric"
+
+    def test_harmonic_on_a_pole(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            st, _, err = cli("run", self.D + "/study.yaml", "-o", tmp, "--no-report", check=False)
+            self.assertEqual(st, 1)
+            with rideq.load(path(self.D, "study.yaml")) as s:
+                with self.assertRaises(rideq.NumericError) as cm:
+                    s.run()
+                self.assertEqual(cm.exception.status, 1)
+                # the command words it per configuration; the reason is the same
+                self.assertIn(cm.exception.message, err)
+                self.assertIn("singular at 5 Hz", cm.exception.message)
+        finally:
+            shutil.rmtree(tmp)
+
+    def test_partial(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            st, _, err = cli("run", self.D + "/partial.yaml", "-o", tmp + "/cli", "--no-report", check=False)
+            self.assertEqual(st, 1)
+            with rideq.load(path(self.D, "partial.yaml")) as s, s.run(keep_partial=True) as res:
+                self.assertFalse(res.complete)
+                failed = {n: c.failure for n, c in res.configurations.items() if c.failure}
+                self.assertEqual(list(failed), ["undamped-absorber"])
+                self.assertIn("error: configuration 'undamped-absorber': %s\n" % failed["undamped-absorber"], err)
+                res.write(tmp + "/py")
+            with open(tmp + "/cli/results.partial.json") as a, open(tmp + "/py/results.partial.json") as b:
+                same(self, json.load(b), json.load(a), "results.partial.json")
+        finally:
+            shutil.rmtree(tmp)
