@@ -76,7 +76,11 @@ def check(path, set=None, limits=None, max_errors=None):
     population: or optimize: also elaborates them); returns its warnings,
     raises rideq.Error with every diagnostic."""
     with _Session(limits, max_errors) as s:
-        s.set_overrides(path, set)
+        if set:
+            k = lib.rq_document_kind(s.handle, _lib.b(path))
+            if k is None:
+                raise s.error()
+            s.set_overrides(path, set, study=k == b"study")
         st = lib.rq_check_file(s.handle, _lib.b(path))
         if st != 0 or s.error_count():
             raise s.error(st if st else None)
@@ -98,7 +102,9 @@ def load(path, set=None, limits=None, max_errors=None):
     """Load and check any rideq document: a Network (kind: network,
     compiled), a Study (kind: study, elaborated), a Plant (kind: plant) or a
     Document.  set: parameter overrides {PATH: number or expression} with
-    the paths of `rideq run --set` (study.P, loads.P, device.NAME.P, ...);
+    the paths of `rideq run --set` (study.P, loads.P, device.NAME.P, ...),
+    which name documents by their role in a study: the library refuses them
+    for a plant or network loaded alone ("needs a study");
     limits: {"dofs": N, ...}; max_errors: errors kept (20).  Raises
     rideq.Error carrying every diagnostic."""
     k = kind(path, limits)

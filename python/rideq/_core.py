@@ -153,21 +153,29 @@ class Session:
     def __exit__(self, *exc):
         self.close()
 
-    def set_overrides(self, study_path, overrides):
+    def set_overrides(self, study_path, overrides, study=True):
         """Apply {PATH: VALUE} as `rideq run --set PATH=VALUE` does: a
         number (written with every digit, so the same double) or an
-        expression string.  Raises Error after trying every one."""
+        expression string over the params of the study at study_path.  For
+        a document that is no study (study=False: a plant, a network) only
+        numbers (rq_session_set_override).  Raises Error after trying every
+        one."""
         bad = False
         for path, value in (overrides or {}).items():
-            if isinstance(value, str):
-                text = value
-            elif isinstance(value, bool):
+            if isinstance(value, bool) or not isinstance(value, (str, int, float)):
                 raise TypeError("rideq: override '%s' needs a number or an expression, got %r" % (path, value))
-            else:
-                text = repr(float(value))
             v = ctypes.c_double()
-            if lib.rq_session_set_override_arg(self.handle, _lib.b(study_path), _lib.b("%s=%s" % (path, text)),
-                                               ctypes.byref(v)) != OK:
+            if not study:
+                if isinstance(value, str):
+                    raise TypeError("rideq: override '%s': an expression needs a study's params; give a number"
+                                    % path)
+                v.value = float(value)
+                st = lib.rq_session_set_override(self.handle, _lib.b(path), v.value)
+            else:
+                text = value if isinstance(value, str) else repr(float(value))
+                st = lib.rq_session_set_override_arg(self.handle, _lib.b(study_path),
+                                                     _lib.b("%s=%s" % (path, text)), ctypes.byref(v))
+            if st != OK:
                 bad = True
             self.set_paths.append(path)
             self.set_values.append(v.value)

@@ -90,7 +90,7 @@ class Network(Handle):
         """Load, validate and compile a network file; raises rideq.Error with
         every diagnostic when it does not compile."""
         with Session(limits, max_errors) as s:
-            s.set_overrides(path, set)
+            s.set_overrides(path, set, study=False)
             out = ctypes.c_void_p()
             st = lib.rq_network_compile_file(s.handle, _lib.b(path), ctypes.byref(out))
             if st == OK and out.value and set and s.check_overrides():

@@ -51,7 +51,9 @@ def _model_frf(path, freq_hz, drive, config, set, limits, max_errors):
     drives = [drive] if isinstance(drive, str) else list(drive)
     arr = (ctypes.c_char_p * max(len(drives), 1))(*[_lib.b(d) for d in drives])
     with Session(limits, max_errors) as s:
-        s.set_overrides(path, set)
+        if set:
+            k = lib.rq_document_kind(s.handle, _lib.b(path))
+            s.set_overrides(path, set, study=k == b"study")
         out = ctypes.c_void_p()
         err = errbuf()
         st = lib.rq_model_frf(s.handle, _lib.b(path), _lib.b(config), len(drives), arr, len(f), f.ctypes.data_as(_dp),
@@ -113,7 +115,7 @@ class Plant(Document):
         if channels is not None and not isinstance(channels, str):
             channels = ",".join(channels)
         with Session(self._limits, self._max_errors) as s:
-            s.set_overrides(self.path, self._set)
+            s.set_overrides(self.path, self._set, study=False)
             err = errbuf()
             st = lib.rq_plant_export(s.handle, _lib.b(self.path), _lib.b(out_path), _lib.b(channels), int(bool(v73)),
                                      err, len(err))
