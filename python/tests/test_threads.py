@@ -53,3 +53,29 @@ class TestThreads(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestGIL(unittest.TestCase):
+    def test_python_runs_during_a_study_run(self):
+        # a pure-Python thread keeps running while another thread is inside
+        # rq_study_run: ctypes released the GIL for the call (if it held it,
+        # no iteration could fall in the middle of the call's window)
+        import threading
+        import time
+        with rideq.load(STUDY) as st:
+            stamps, stop = [], threading.Event()
+
+            def spin():
+                while not stop.is_set():
+                    stamps.append(time.perf_counter())
+
+            t = threading.Thread(target=spin)
+            t.start()
+            t0 = time.perf_counter()
+            st.run(threads=1, overall=True).close()
+            t1 = time.perf_counter()
+            stop.set()
+            t.join()
+        lo, hi = t0 + 0.25 * (t1 - t0), t0 + 0.75 * (t1 - t0)
+        inside = sum(lo < s < hi for s in stamps)
+        self.assertGreater(inside, 0, "no Python ran during %.3f s of C" % (t1 - t0))
