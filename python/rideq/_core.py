@@ -54,11 +54,21 @@ class Diagnostic:
         return self.text
 
 
+_SETTING_HINTS = {  # the keyword arguments of rideq.iso.rate_csv
+    "fs_hz": "give the rate with fs_hz=FS",
+    "axis_column": "choose them with axes={'x': COLUMN}",
+    "override_column": "set with weightings={COLUMN: W}",
+    "ignore_time": "leave out fs_hz to take the rate from the time column, or add ignore_time=True",
+}
+
+
 def _hint(setting):
     """How to change what a diagnostic's setting names, from Python (the
     command prints its own flags instead)."""
     if setting in LIMITS:
         return "note: raise it with limits={'%s': N}\n" % setting
+    if setting in _SETTING_HINTS:
+        return "note: %s\n" % _SETTING_HINTS[setting]
     return ""
 
 

@@ -181,3 +181,31 @@ class TestRate(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestRateErrors(unittest.TestCase):
+    """Bad data: the positioned diagnostics of the command, as data."""
+    FLAGS = (("--fs FS", "fs_hz=FS"), ("--axis x=COLUMN", "axes={'x': COLUMN}"),
+             ("--weighting COLUMN=W", "weightings={COLUMN: W}"), ("leave out --fs", "leave out fs_hz"),
+             ("add --ignore-time", "add ignore_time=True"))
+
+    def as_python(self, text):
+        for a, b in self.FLAGS:
+            text = text.replace(a, b)
+        return text
+
+    def test_bad_files(self):
+        for f in ("tests/cli/data/iso_bad_value.csv", "tests/cli/data/iso_missing.csv"):
+            with self.subTest(file=f):
+                st, _, err = cli("iso", "rate", f, "--fs", "100", check=False)
+                self.assertEqual(st, 2)
+                with self.assertRaises(rideq.Error) as cm:
+                    iso.rate_csv(os.path.join(ROOT_DIR, f), fs_hz=100)
+                e = cm.exception
+                got = str(e).replace(ROOT_DIR + "/", "")
+                self.assertEqual(got, self.as_python(err))
+                self.assertEqual(e.diagnostics[0].line, int(err.split(":")[1]))
+                self.assertEqual(e.diagnostics[0].column, int(err.split(":")[2]))
+
+
+ROOT_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))

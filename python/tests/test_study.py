@@ -89,8 +89,9 @@ class TestRun(unittest.TestCase):
                         same(self, getattr(row, k), rr[k], "%s.%d.%s" % (conf, row.n_p, k))
                     self.assertEqual(list(row.seats_min), rr["seats_min"])
                     self.assertEqual(list(row.seats_max), rr["seats_max"])
-            self.assertEqual(ov.passengers, 8)
-            self.assertEqual(ov.crew, 2)
+            self.assertEqual(ov.passengers, sum(1 for c in st.crew if not c))
+            self.assertEqual(ov.crew, sum(st.crew))
+            self.assertEqual([r.n_p for r in ov.rows["msa"]], list(range(ov.passengers + 1)))
 
     def test_write_files_and_report(self):
         cdir, pdir = os.path.join(self.tmp, "cli"), os.path.join(self.tmp, "py")
