@@ -48,14 +48,14 @@ def _f(freq_hz):
     return np.ascontiguousarray(np.atleast_1d(np.asarray(freq_hz, dtype=float)))
 
 
-def band(w):
+def weighting_band(w):
     """The nominal frequency range (lo, hi) of w in Hz (ISO 8041-1 Table 3)."""
     lo, hi = ctypes.c_double(), ctypes.c_double()
     lib.rq_iso_weighting_band(weighting(w), ctypes.byref(lo), ctypes.byref(hi))
     return lo.value, hi.value
 
 
-def params(w):
+def weighting_params(w):
     """The parameters f1 q1 f2 q2 f3 f4 q4 f5 q5 f6 q6 k of H(s) (dict; Hz;
     inf removes a factor)."""
     p = _lib.IsoParams()
@@ -345,7 +345,11 @@ class Health:
     outside_range: bool
 
 
-def health(a_w_value, vdv_value, exposure_s, b1=(0.43, 0.86), b2=(8.5, 17.0), ref_s=8 * 3600.0):
+def health_assess(a_w_value, vdv_value, exposure_s, b1=(0.43, 0.86), b2=(8.5, 17.0), ref_s=8 * 3600.0):
+    """Place the worst axis's k a_w (m/s^2) and k VDV (m/s^1.75) at
+    exposure_s (s) in the health guidance caution zone of ISO 2631-1 Annex
+    B: Eq. B.1 with b1 = (lower, upper) m/s^2 at ref_s, Eq. B.2 with b2 in
+    m/s^1.75 (the defaults are the bounds commonly quoted from Fig. B.1)."""
     z = _lib.IsoHealthZone()
     lib.rq_iso_health_zone_default(ctypes.byref(z))
     z.b1_lower, z.b1_upper = b1

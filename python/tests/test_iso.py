@@ -32,14 +32,14 @@ class TestWeightings(unittest.TestCase):
 
     def test_closed_form_band_limiting(self):
         # Hh Hl of Wk: two Butterworth sections, 0.4 Hz and 100 Hz (Table 3)
-        p = iso.params("Wk")
+        p = iso.weighting_params("Wk")
         f = np.array(FREQ)
         s = 2j * np.pi * f
         w1, w2 = 2 * np.pi * p["f1"], 2 * np.pi * p["f2"]
         hh = s ** 2 / (s ** 2 + w1 / p["q1"] * s + w1 ** 2)
         hl = w2 ** 2 / (s ** 2 + w2 / p["q2"] * s + w2 ** 2)
         np.testing.assert_allclose(iso.weight("Wk", f, band_limiting=True), hh * hl, rtol=1e-13)
-        self.assertEqual(iso.band("Wk"), (0.5, 80.0))
+        self.assertEqual(iso.weighting_band("Wk"), (0.5, 80.0))
 
     def test_digital(self):
         fs = 400.0
@@ -175,7 +175,7 @@ class TestRate(unittest.TestCase):
             self.assertIn(label, iso.comfort_classes(mid))
         self.assertEqual(iso.axis_factor("seated", "seat", "health", "x")[:2], ("Wd", 1.4))
         self.assertEqual(iso.axis_factor("seated", "seat", "comfort", "z")[:2], ("Wk", 1.0))
-        h = iso.health(0.6, 10.0, 8 * 3600.0)
+        h = iso.health_assess(0.6, 10.0, 8 * 3600.0)
         self.assertEqual(h.b1, "within")
 
 
