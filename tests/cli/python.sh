@@ -5,6 +5,11 @@
 # staging prefix, and an offline `pip install` (--prefix and --target).
 set -eu
 BUILD=${BUILD:-build}
+if [ -n "${RQ_UNDER_VALGRIND:-}" ]; then
+  # make leakcheck: the command under valgrind; the package checks its own
+  # leaks (python/tests/test_leak.py) in make check
+  echo "skip: the Python package is not run under make leakcheck"; exit 0
+fi
 if [ -n "${SANITIZE:-}" ]; then
   # an instrumented librideq.so needs its sanitizer runtime loaded first,
   # which Debian's python3 is not built with

@@ -4,6 +4,11 @@
 # is not installed; tools/deps.sh installs it for make check).
 set -eu
 BUILD=${BUILD:-build}
+if [ -n "${RQ_UNDER_VALGRIND:-}" ]; then
+  # make leakcheck: the command under valgrind; the package checks its own
+  # leaks (python/tests/test_leak.py) in make check
+  echo "skip: the Python package is not run under make leakcheck"; exit 0
+fi
 if [ -n "${SANITIZE:-}" ]; then
   echo "skip: the Python package is tested on the uninstrumented build"; exit 0
 fi
