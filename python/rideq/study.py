@@ -322,7 +322,8 @@ class Study(Handle):
     seats (names), crew (flags per seat), configurations (names), baseline,
     harmonics_hz, wants_overall (evaluate: {overall: true}).  A loaded study
     is independent of any session; run() may be called from several threads
-    at once."""
+    at once.  run() is one evaluation: a study's sweep:, population: and
+    optimize: sections run with rideq.sweep and rideq.optimize."""
     _free = lib.rq_study_free
 
     def __init__(self, ptr, path, overrides=(), warnings=(), set=None, limits=None, max_errors=None):
