@@ -181,6 +181,11 @@ const char *rq_path_join(rq_session *s, const char *base, const char *rel);
  * "did you mean"); returns how many. */
 int rq_scope_set(rq_scope *sc, const char *name, const rq_node *value);
 size_t rq_scope_names(const rq_scope *sc, const char **names, size_t max);
+/* Exchange param name's value node and the scope it is evaluated in (NULL:
+ * sc) with *value and *vscope, which get the previous ones; every param of
+ * sc is evaluated afresh afterwards (the loads at each rotor speed of a
+ * band, compiler/study.c).  -1 when sc has no such param. */
+int rq_scope_exchange(rq_scope *sc, const char *name, const rq_node **value, rq_scope **vscope);
 
 /* Add an override PATH=value to s (see docs/batch.md for the paths); origin
  * is where it was asked for (a sweep entry; rq_nospan from the command

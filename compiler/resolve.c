@@ -820,6 +820,22 @@ int rq_scope_set(rq_scope *sc, const char *name, const rq_node *value)
     return 0;
 }
 
+int rq_scope_exchange(rq_scope *sc, const char *name, const rq_node **value, rq_scope **vscope)
+{
+    param *pr = find_param(sc, name, strlen(name));
+    if (!pr) return -1;
+    const rq_node *e = pr->expr;
+    rq_scope *es = pr->expr_scope;
+    pr->expr = *value;
+    pr->expr_scope = *vscope ? *vscope : sc;
+    *value = e;
+    *vscope = es;
+    pr->used = 1;
+    for (size_t i = 0; i < sc->n; i++)
+        if (sc->p[i].state == P_DONE) sc->p[i].state = P_TODO;
+    return 0;
+}
+
 size_t rq_scope_names(const rq_scope *sc, const char **names, size_t max)
 {
     size_t n = 0;

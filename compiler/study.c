@@ -436,6 +436,134 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
     return bad ? -1 : 0;
 }
 
+/* ---- rotor-speed band and take-off mass of the loads ------------------------ */
+
+/* A number node for value v at span (the rotor speed given to the loads). */
+static rq_node *speed_node(rq_session *s, double v, rq_span span)
+{
+    rq_node *n = rq_salloc(s, sizeof *n);
+    if (!n) return NULL;
+    memset(n, 0, sizeof *n);
+    n->type = RQ_FLOAT;
+    n->span = span;
+    n->text = rq_sprintf(s, "%.17g", v);
+    if (!n->text) return NULL;
+    n->len = strlen(n->text);
+    n->finite = 1;
+    n->num = v;
+    return n;
+}
+
+/* `rotor_speed: {param, band: {from, to, points} | speeds: [...]}`: the loads
+ * evaluated again at every speed of the band with the param set to it (the
+ * nominal loads are st->h).  The speeds are values of the param; a band's
+ * `from` and `to` are percent of the nominal value. */
+static int load_band(rq_session *s, rq_rt_study *st, const rq_doc *ld)
+{
+    const rq_node *rs = rq_map_get(ld->root, "rotor_speed");
+    if (!rs) return 0;
+    const rq_node *pn = rq_map_get(rs, "param"), *bn = rq_map_get(rs, "band"), *sp = rq_map_get(rs, "speeds");
+    rq_rt_band *b = &st->band;
+    if (rq_scope_get(s, ld->scope, pn->text, &b->nominal) != 0) {
+        rq_error(s, pn->span, "unknown-param", "the loads have no param '%s' to take as the rotor speed", pn->text);
+        return -1;
+    }
+    if (!(b->nominal > 0)) {
+        rq_error(s, pn->span, "range", "the rotor speed '%s' must be positive, got %.17g", pn->text, b->nominal);
+        return -1;
+    }
+    if ((bn != NULL) == (sp != NULL)) {
+        rq_error(s, rs->span, "rotor-speed", "give the rotor-speed band as either 'band:' or 'speeds:'");
+        return -1;
+    }
+    size_t n = 0;
+    double from = 0, to = 0, pts = 0;
+    if (bn) {
+        const rq_node *fn = rq_map_get(bn, "from"), *tn = rq_map_get(bn, "to"), *np = rq_map_get(bn, "points");
+        if (rq_eval(s, ld->scope, fn, &from) != 0 || rq_eval(s, ld->scope, tn, &to) != 0 ||
+            rq_eval(s, ld->scope, np, &pts) != 0)
+            return -1;
+        if (!(from > 0) || !(to > from) || !(to <= 1000)) {
+            rq_error(s, bn->span, "range",
+                     "a rotor-speed band runs from a positive percentage of the nominal speed to a larger one "
+                     "(at most 1000), got %.17g to %.17g",
+                     from, to);
+            return -1;
+        }
+        if (!(pts >= 2) || !(pts <= 10000) || pts != floor(pts)) {
+            rq_error(s, np->span, "range", "a rotor-speed band needs a whole number of points from 2 to 10000, got %.17g",
+                     pts);
+            return -1;
+        }
+        n = (size_t)pts;
+    } else {
+        n = sp->n;
+        if (n > 10000) {
+            rq_error(s, sp->span, "range", "at most 10000 rotor speeds, got %zu", n);
+            return -1;
+        }
+    }
+    b->param = rq_strdup(pn->text);
+    b->speed = rq_calloc(n + 1, sizeof *b->speed);
+    b->percent = rq_calloc(n + 1, sizeof *b->percent);
+    b->h = rq_calloc(n * st->nh + 1, sizeof *b->h);
+    if (!b->param || !b->speed || !b->percent || !b->h) return nomem(s);
+    int bad = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (bn) {
+            /* percent first, so that the nominal point of a band through 100 % is the nominal speed exactly */
+            b->percent[i] = from + (to - from) * (double)i / (double)(n - 1);
+            b->speed[i] = b->nominal * b->percent[i] / 100.0;
+        } else {
+            if (rq_eval(s, ld->scope, sp->items[i], &b->speed[i]) != 0) {
+                bad++;
+                continue;
+            }
+            if (!(b->speed[i] > 0)) {
+                rq_error(s, sp->items[i]->span, "range", "a rotor speed must be positive, got %.17g", b->speed[i]);
+                bad++;
+                continue;
+            }
+            if (i && !(b->speed[i] > b->speed[i - 1])) {
+                rq_error(s, sp->items[i]->span, "order", "rotor speeds must increase, %.17g follows %.17g", b->speed[i],
+                         b->speed[i - 1]);
+                bad++;
+                continue;
+            }
+            b->percent[i] = 100.0 * b->speed[i] / b->nominal;
+        }
+    }
+    if (bad) return -1;
+    b->n = n;
+    for (size_t i = 0; i < n && !bad; i++) {
+        const rq_node *v = speed_node(s, b->speed[i], pn->span);
+        if (!v) return nomem(s);
+        rq_scope *vs = NULL;
+        rq_scope_exchange(ld->scope, b->param, &v, &vs);
+        rq_rt_study t;
+        memset(&t, 0, sizeof t);
+        t.plant = st->plant;
+        if (load_loads(s, &t, ld) != 0) {
+            rq_diag_note(s, rq_error(s, pn->span, "rotor-speed", "the loads cannot be evaluated at %s = %.17g", b->param,
+                                     b->speed[i]),
+                         "every speed of the band evaluates the loads with the param set to it");
+            bad++;
+        } else if (t.nh != st->nh) {
+            bad++;
+        }
+        for (size_t h = 0; h < t.nh; h++) {
+            if (h < st->nh) b->h[i * st->nh + h] = t.h[h];
+            else {
+                rq_free(t.h[h].in);
+                rq_free(t.h[h].amp);
+            }
+        }
+        rq_free(t.h);
+        rq_scope_exchange(ld->scope, b->param, &v, &vs);
+    }
+    return bad ? -1 : 0;
+}
+
 rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
 {
     *out = NULL;
@@ -451,7 +579,16 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     const rq_node *sn = rq_map_get(sd->root, "seatmap");
     if (rq_plant_load(s, pn->text, pn->span, &st->plant) != RQ_OK) goto fail;
     rq_doc *ld = rq_doc_load(s, ln->text, "loads", NULL, NULL, ln->span);
-    if (!ld || load_loads(s, st, ld) != 0) goto fail;
+    if (!ld || load_loads(s, st, ld) != 0 || load_band(s, st, ld) != 0) goto fail;
+    st->tow_kg = -1;
+    const rq_node *tow = rq_map_get(ld->root, "take_off_mass");
+    if (tow) {
+        if (rq_eval(s, ld->scope, tow, &st->tow_kg) != 0) goto fail;
+        if (!(st->tow_kg > 0) || !(st->tow_kg <= 1e9)) {
+            rq_error(s, tow->span, "range", "take_off_mass is a positive mass in kg up to 1e9, got %.17g", st->tow_kg);
+            goto fail;
+        }
+    }
     rq_doc *sm = rq_doc_load(s, sn->text, "seatmap", NULL, NULL, sn->span);
     if (!sm) goto fail;
     const rq_node *rating = rq_map_get(sm->root, "rating");
@@ -462,7 +599,16 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     if (load_configs(s, st, sd) != 0) goto fail;
     const rq_node *r = rq_map_get(sd->root, "rating");
     const rq_node *pu = rq_map_get(r, "purpose"), *ex = rq_map_get(r, "exposure");
+    const rq_node *rsp = rq_map_get(r, "rotor_speed");
     if (pu) rq_iso_purpose_parse(pu->text, &st->rating.purpose);
+    if (rsp && !strcmp(rsp->text, "worst")) {
+        if (!st->band.n) {
+            rq_diag_note(s, rq_error(s, rsp->span, "rotor-speed", "rotor_speed: worst needs a rotor-speed band"),
+                         "give the loads a 'rotor_speed: {param: ..., band: {from: 97, to: 103, points: 13}}'");
+            goto fail;
+        }
+        st->band.worst = 1;
+    }
     if (ex) {
         if (rq_eval(s, sd->scope, ex, &st->rating.exposure_s) != 0) goto fail;
         if (!(st->rating.exposure_s > 0) || !(st->rating.exposure_s <= RQ_EXPOSURE_MAX_S)) {
@@ -527,7 +673,9 @@ int rq_kind_check_study(rq_session *s, const rq_doc *doc)
         /* without a plant: every value and every referenced network */
         rq_rt_study *st = rq_calloc(1, sizeof *st);
         if (!st) return 1;
-        if (!strcmp(doc->kind, "loads")) load_loads(s, st, doc);
+        if (!strcmp(doc->kind, "loads")) {
+            if (load_loads(s, st, doc) == 0) load_band(s, st, doc);
+        }
         else load_seats(s, st, doc);
         rq_rt_study_free(st);
     } else if (!strcmp(doc->kind, "study")) {

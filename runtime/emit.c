@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "atomic.h"
+#include "emit_band.h"
 #include "enumerate.h"
 #include "frf.h"
 #include "jsonw.h"
@@ -37,10 +38,12 @@ static void json_seat(rq_jsonw *w, const rq_results *r, size_t c, size_t s)
     }
     rq_jsonw_obj_end(w);
     rq_jsonw_knum(w, "a_v", sr->a_v);
-    rq_jsonw_key(w, "comfort");
-    rq_jsonw_arr_begin(w, 1);
-    for (int i = 0; i < sr->ncomfort; i++) rq_jsonw_str(w, sr->comfort[i]);
-    rq_jsonw_arr_end(w);
+    if (st->rating.purpose == RQ_PURPOSE_COMFORT) { /* health: Annex B below instead */
+        rq_jsonw_key(w, "comfort");
+        rq_jsonw_arr_begin(w, 1);
+        for (int i = 0; i < sr->ncomfort; i++) rq_jsonw_str(w, sr->comfort[i]);
+        rq_jsonw_arr_end(w);
+    }
     rq_jsonw_knum(w, "vdv", sr->vdv);
     if (!r->conf[st->baseline].failure) rq_jsonw_knum(w, "vdv_rel", sr->vdv_rel);
     else { /* a partial result without its baseline */
@@ -65,6 +68,7 @@ static void json_seat(rq_jsonw *w, const rq_results *r, size_t c, size_t s)
         rq_jsonw_obj_end(w);
     }
     rq_jsonw_obj_end(w);
+    rq_emit_seat_extra_json(w, r, c, s);
     rq_jsonw_obj_end(w);
 }
 
@@ -145,6 +149,7 @@ static int write_json(const rq_results *r, FILE *out)
     rq_jsonw_kstr(&w, "plant", st->plant->name);
     rq_jsonw_kstr(&w, "method", r->monolithic ? "monolithic" : "interface");
     rq_jsonw_kstr(&w, "baseline", st->conf[st->baseline].name);
+    rq_emit_model_json(&w, r);
     if (r->nfailed) {
         /* a partial result: the configurations that could not be evaluated
          * and why; "configurations" holds only the others */
@@ -213,6 +218,7 @@ static int write_json(const rq_results *r, FILE *out)
         for (size_t d = 0; d < st->conf[c].ndev; d++) rq_jsonw_str(&w, st->conf[c].dev[d].name);
         rq_jsonw_arr_end(&w);
         rq_jsonw_knum(&w, "pi", r->pi[c]);
+        rq_emit_conf_band_json(&w, r, c);
         rq_jsonw_knum(&w, "rcond_min", r->conf[c].rcond_min);
         rq_jsonw_knum(&w, "rcond_min_hz", r->conf[c].rcond_f_hz);
         rq_jsonw_key(&w, "seats");
@@ -336,10 +342,11 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     size_t n = strlen(dir) + 32;
     char *path = rq_malloc(n);
     if (!path) return RQ_ERR_NOMEM;
-    rq_atomic a, b, c;
+    rq_atomic a, b, c, d;
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
     memset(&c, 0, sizeof c);
+    memset(&d, 0, sizeof d);
     /* every file is produced in full before any replaces an old one */
     snprintf(path, n, "%s/results.json", dir);
     FILE *f = rq_atomic_open(&a, path);
@@ -356,6 +363,13 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
         if (write_overall_csv(r, h) != 0) goto nonfinite;
         if (rq_atomic_commit(&c) != 0) goto io;
     }
+    if (r->st->band.n) {
+        snprintf(path, n, "%s/band.csv", dir);
+        FILE *h = rq_atomic_open(&d, path);
+        if (!h) goto io;
+        rq_write_band_csv(r, h);
+        if (rq_atomic_commit(&d) != 0) goto io;
+    }
     if (rq_atomic_commit(&b) != 0 || rq_atomic_commit(&a) != 0) goto io;
     /* a partial result of an earlier failed run no longer applies */
     snprintf(path, n, "%s/results.partial.json", dir);
@@ -366,6 +380,7 @@ nonfinite:
     rq_atomic_abort(&a);
     rq_atomic_abort(&b);
     rq_atomic_abort(&c);
+    rq_atomic_abort(&d);
     rq_free(path);
     errno = EDOM;
     return RQ_ERR_NUMERIC;
@@ -373,6 +388,7 @@ io:
     rq_atomic_abort(&a);
     rq_atomic_abort(&b);
     rq_atomic_abort(&c);
+    rq_atomic_abort(&d);
     rq_free(path);
     return RQ_ERR_IO;
 }
@@ -449,6 +465,7 @@ void rq_results_print_table(const rq_results *r, FILE *out)
             st->plant->name, st->plant->n,
             st->plant->form == RQ_PLANT_SS ? "states" : st->plant->form == RQ_PLANT_MCK ? "DOFs" : "modes", r->nunstable,
             r->nmarginal);
+    rq_print_model(r, out);
     for (size_t k = 0; k < r->npoles; k++) {
         const rq_frf_pole_note *pn = &r->poles[k];
         if (pn->flags & RQ_POLE_NEAR)
@@ -459,15 +476,18 @@ void rq_results_print_table(const rq_results *r, FILE *out)
         fprintf(out, "\n%s%s  (PI %.6g m/s^2, cond %.3g)\n", st->conf[c].name, c == st->baseline ? " [baseline]" : "",
                 r->pi[c], r->conf[c].rcond_min > 0 ? 1 / r->conf[c].rcond_min : INFINITY);
         fprintf(out, "  %-8s %-3s %9s %9s %9s %9s %9s %8s  %s\n", "seat", "occ", "a_w,x", "a_w,y", "a_w,z", "a_v",
-                "VDV", "VDV_rel", "comfort (ISO 2631-1 C.2.3)");
+                "VDV", "VDV_rel",
+                r->conf[c].health ? "health (ISO 2631-1 Annex B)" : "comfort (ISO 2631-1 C.2.3)");
         for (size_t s = 0; s < st->nseats; s++) {
             const rq_seat_result *sr = &r->conf[c].seat[s];
             char comfort[256];
-            comfort_text(sr, comfort, sizeof comfort);
+            if (r->conf[c].health) rq_health_text(r, c, s, comfort, sizeof comfort);
+            else comfort_text(sr, comfort, sizeof comfort);
             fprintf(out, "  %-8s %-3s %9.4f %9.4f %9.4f %9.4f %9.4f %8.4f  %s\n", st->seat[s].name,
                     sr->occupied ? "yes" : "no", sr->a_w[0], sr->a_w[1], sr->a_w[2], sr->a_v, sr->vdv, sr->vdv_rel,
                     comfort);
         }
+        rq_print_conf_band(r, c, out);
     }
     if (r->overall) print_overall(r, out);
 }

@@ -58,7 +58,7 @@ rq_status rq_rep_dists_compute(rep *R)
                 for (size_t s = 0; s < st->nseats; s++) {
                     rq_seat_result sr;
                     memset(&sr, 0, sizeof sr);
-                    if ((rc = rq_rate_seat(st, acc + 3 * st->nh * s, &sr)) != RQ_OK) {
+                    if ((rc = rq_rate_seat(st, acc + 3 * st->nh * s, &sr, NULL)) != RQ_OK) {
                         rq_rep_err(R, "seat '%s': the ISO rating failed", st->seat[s].name);
                         goto done;
                     }

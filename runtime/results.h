@@ -21,6 +21,16 @@
 
 typedef rq_seat_rating rq_seat_result;
 
+/* ISO 2631-1 Annex B health guidance of one seat (rating purpose health):
+ * the caution zone position by Eq. B.1 (k a_w of the worst axis) and Eq.
+ * B.2 (k VDV of the worst axis), and the exposures at which each reaches
+ * the lower bound of the zone (a_w T^(1/2) and VDV ~ T^(1/4) constant). */
+typedef struct rq_seat_health {
+    rq_iso_health h;
+    double allowed_b1_s;  /* 8 h (b1_lower / a_w)^2 */
+    double allowed_b2_s;  /* exposure (b2_lower / VDV)^4 */
+} rq_seat_health;
+
 typedef struct rq_conf_result {
     const char *name;
     rq_seat_result *seat;
@@ -28,6 +38,16 @@ typedef struct rq_conf_result {
     double rcond_f_hz;
     rq_cplx *acc;         /* nseats * 3 * nh */
     char *failure;        /* why it could not be evaluated (partial results), or NULL */
+    rq_seat_health *health; /* per seat, rating purpose health only; NULL otherwise */
+    /* rotor-speed band (st->band.n speeds; runtime/band.c): PI and seat
+     * ratings at every speed (speed-major, VDV_rel to the baseline at the same
+     * speed), the speed of the largest PI and of each seat's largest a_v */
+    double *band_pi;
+    rq_seat_result *band_seat;
+    rq_seat_health *band_health;  /* purpose health only */
+    size_t band_worst_pi;
+    size_t *band_worst_seat;
+    double pi_nominal;            /* PI at the nominal speed (r->pi is the rated one) */
 } rq_conf_result;
 
 struct rq_results {
@@ -47,7 +67,21 @@ struct rq_results {
     size_t nfailed;       /* configurations with a failure (partial results) */
 };
 
-/* Rate accelerations acc (3*nh) of one seat. */
-rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r);
+/* Rate accelerations acc (3*nh) of one seat; hl (may be NULL) gets the
+ * Annex B health guidance when the rating purpose is health. */
+rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r, rq_seat_health *hl);
+
+/* Rate every configuration of r over the study's rotor-speed band (one
+ * coupled solve per speed and harmonic, through one interface holding the
+ * plant's receptances at every band frequency); with rating rotor_speed
+ * worst, each seat's rating becomes its worst over the band and the PI the
+ * largest.  Nothing to do without a band. */
+rq_status rq_band_run(const rq_rt_study *st, const rq_run_options *o, rq_results *r, char *err, size_t errlen);
+
+/* The model's masses (kg): the plant's (negative when unknown), the seats'
+ * (every seat network, occupied or not) and the occupants' of the seats
+ * occupied in occ (NULL: every seat). */
+void rq_study_masses(const rq_rt_study *st, const unsigned char *occ, double *plant, double *seats,
+                     double *occupants);
 
 #endif

@@ -11,7 +11,7 @@
 #include "mem.h"
 #include "results.h"
 
-rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r)
+rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r, rq_seat_health *hl)
 {
     size_t nh = st->nh;
     double *re = rq_malloc_array(3 * nh + 1, sizeof *re), *im = rq_malloc_array(3 * nh + 1, sizeof *im);
@@ -47,7 +47,22 @@ rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result
     r->a_v = res.a_v;
     r->vdv = res.vdv_vector;
     r->crest_factor = res.crest_vector;
-    r->ncomfort = rq_iso_comfort_classes(r->a_v, r->comfort);
+    /* comfort classes (Annex C) for comfort only; health gets Annex B */
+    r->ncomfort = st->rating.purpose == RQ_PURPOSE_COMFORT ? rq_iso_comfort_classes(r->a_v, r->comfort) : 0;
+    if (hl && st->rating.purpose == RQ_PURPOSE_HEALTH) {
+        /* the worst axis's k-weighted a_w and VDV (ISO 2631-1 7.2.2) */
+        double aw = 0, vdv = 0;
+        for (size_t i = 0; i < nax; i++) {
+            aw = fmax(aw, ax[i].k * res.axis[i].a_w);
+            vdv = fmax(vdv, ax[i].k * res.axis[i].vdv);
+        }
+        rq_iso_health_zone z;
+        rq_iso_health_zone_default(&z);
+        if ((rc = rq_iso_health_assess(&z, aw, vdv, st->rating.exposure_s, &hl->h)) != RQ_OK) goto done;
+        hl->allowed_b1_s = aw > 0 ? z.ref_s * (z.b1_lower / aw) * (z.b1_lower / aw) : INFINITY;
+        double q = vdv > 0 ? z.b2_lower / vdv : INFINITY;
+        hl->allowed_b2_s = vdv > 0 ? st->rating.exposure_s * q * q * q * q : INFINITY;
+    }
 done:
     rq_free(re);
     rq_free(im);
@@ -77,6 +92,14 @@ void rq_rt_study_free(rq_rt_study *st)
         rq_free(st->h[h].amp);
     }
     rq_free(st->h);
+    for (size_t h = 0; h < st->band.n * st->nh && st->band.h; h++) {
+        rq_free(st->band.h[h].in);
+        rq_free(st->band.h[h].amp);
+    }
+    rq_free(st->band.h);
+    rq_free(st->band.speed);
+    rq_free(st->band.percent);
+    rq_free(st->band.param);
     for (size_t s = 0; s < st->nseats; s++) {
         rq_free(st->seat[s].name);
         attach_free(&st->seat[s].empty.at);
@@ -125,6 +148,11 @@ void rq_results_free(rq_results *r)
         rq_free(r->conf[c].seat);
         rq_free(r->conf[c].acc);
         rq_free(r->conf[c].failure);
+        rq_free(r->conf[c].health);
+        rq_free(r->conf[c].band_pi);
+        rq_free(r->conf[c].band_seat);
+        rq_free(r->conf[c].band_health);
+        rq_free(r->conf[c].band_worst_seat);
     }
     rq_free(r->conf);
     rq_free(r->poles);
@@ -218,6 +246,10 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
         cr->name = st->conf[c].name;
         cr->seat = rq_calloc(st->nseats + 1, sizeof *cr->seat);
         cr->acc = rq_calloc(3 * st->nh * st->nseats + 1, sizeof *cr->acc);
+        if (st->rating.purpose == RQ_PURPOSE_HEALTH && !(cr->health = rq_calloc(st->nseats + 1, sizeof *cr->health))) {
+            rc = RQ_ERR_NOMEM;
+            goto fail;
+        }
         if (!cr->seat || !cr->acc) {
             rc = RQ_ERR_NOMEM;
             goto fail;
@@ -238,7 +270,7 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
         size_t nocc = 0;
         for (size_t s = 0; s < st->nseats; s++) {
             rq_seat_result *sr = &cr->seat[s];
-            if ((rc = rq_rate_seat(st, cr->acc + 3 * st->nh * s, sr)) != RQ_OK) {
+            if ((rc = rq_rate_seat(st, cr->acc + 3 * st->nh * s, sr, cr->health ? cr->health + s : NULL)) != RQ_OK) {
                 snprintf(err, errlen, "seat '%s': the ISO rating failed", st->seat[s].name);
                 goto fail;
             }
@@ -249,7 +281,11 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
             }
         }
         r->pi[c] = nocc ? sqrt(sum) / (double)nocc : 0.0;
+        cr->pi_nominal = r->pi[c];
     }
+    /* the rotor-speed band (runtime/band.c); with rotor_speed: worst the
+     * ratings above become the band's worst before VDV_rel is formed */
+    if ((rc = rq_band_run(st, o, r, err, errlen)) != RQ_OK) goto fail;
     /* VDV relative to the baseline at the same seat (paper Eq. 12); none
      * when the baseline itself failed */
     for (size_t c = 0; c < st->nconf && !r->conf[st->baseline].failure; c++)

@@ -33,6 +33,21 @@ typedef struct rq_rt_harmonic {
     rq_cplx *amp;      /* complex peak amplitude (N or N m) */
 } rq_rt_harmonic;
 
+/* A rotor-speed band of the loads (`rotor_speed:` of a loads file,
+ * docs/studies.md): the loads re-evaluated with their rotor-speed param at
+ * each speed of the band, so the harmonics' frequencies (and any amplitude
+ * written in terms of that param) follow the rotor speed.  h holds n * nh
+ * harmonics, speed-major, each speed's in the order of the nominal ones. */
+typedef struct rq_rt_band {
+    char *param;       /* the loads param that is the rotor speed */
+    double nominal;    /* its value in the loads file (the nominal speed) */
+    size_t n;          /* speeds in the band; 0: no band */
+    double *speed;     /* values of the param */
+    double *percent;   /* 100 speed / nominal */
+    rq_rt_harmonic *h; /* n * nh */
+    int worst;         /* rating: {rotor_speed: worst} */
+} rq_rt_band;
+
 /* The network state of a seat: empty (the seat alone) or occupied (seat and
  * occupant composed).  rate_out is the network output at the rating node
  * (rate_order: 0 displacement, 1 velocity, 2 acceleration). */
@@ -77,6 +92,10 @@ struct rq_study {
     rq_rt_config *conf;
     size_t baseline;
     rq_rt_rating rating;
+    rq_rt_band band;           /* rotor-speed band of the loads, if any */
+    /* the take-off mass the loads were scaled to (`take_off_mass:` of the
+     * loads file; negative when not given), stated beside the model's mass */
+    double tow_kg;
     /* evaluate: {overall, occupied} of the study file */
     int eval_overall;          /* evaluate.overall: true */
     unsigned char *eval_occ;   /* evaluate.occupied as a mask, or NULL: everyone */

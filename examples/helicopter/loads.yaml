@@ -9,6 +9,10 @@ params:
   TOW: 6400.0    # take-off weight, kg
   rpm: 297.0
   N_b: 5
+take_off_mass: TOW
+rotor_speed:
+  param: rpm
+  band: {from: 97, to: 103, points: 13}
 harmonics:
   - name: Nb_rev
     frequency: "N_b*rpm/60"

@@ -4,12 +4,16 @@ name: example-cabin
 doc: >
   Two pilots (crew, always seated) and eight cabin seats in four rows, right
   (R, +y) and left (L, -y), as in the paper's Fig. 3(b).  Every seat is the
-  paper's seat and cushion (Table 4); an occupied seat carries the
-  Wan-Schimmels occupant on its surface.  Ratings at the seat surface:
-  x and y from the floor (the seat model is vertical), z at the surface.
-seat: {use: ../seats/paper-seat.yaml, floor: floor, surface: surface}
-occupant: {use: ../occupants/wan-schimmels-1995.yaml, port: seat}
-rating: {node: surface, posture: seated, location: seat, axes: [x, y, z]}
+  paper's seat (Table 4) as its Fig. 4 draws it: the seat pan on the seat
+  frame, and on the pan, through the cushion, the modified Wan-Schimmels
+  occupant (the cushion replaces the body's k1/c1), 10 states per occupied
+  seat (paper section 3.3).  Ratings at the seat pan, where the paper rates:
+  x and y from the floor (the seat model is vertical), z at the pan.  The
+  series wiring (cushion in series with k1/c1 through a massless seat
+  surface, 11 states) is seats-series.yaml.
+seat: {use: ../seats/paper-seat-pan.yaml, floor: floor, surface: pan}
+occupant: {use: ../occupants/wan-schimmels-on-cushion.yaml, port: seat}
+rating: {node: pan, posture: seated, location: seat, axes: [x, y, z]}
 seats:
   - {name: CKPT1, role: crew, floor: CKPT1, at: [1.5, 0.55]}
   - {name: CKPT2, role: crew, floor: CKPT2, at: [1.5, -0.55]}
