@@ -160,7 +160,7 @@ int main(void)
         size_t n = 0;
         for (size_t i = 0; i < st->nseats; i++) {
             rq_seat_result sr;
-            rq_rate_seat(st, acc + 3 * st->nh * i, &sr);
+            rq_rate_seat(st, acc + 3 * st->nh * i, &sr, NULL);
             if (occ[i]) s2 += sr.a_v * sr.a_v, n++;
         }
         chk += sqrt(s2) / (double)n;

@@ -204,6 +204,7 @@ static int write_json(const rq_results *r, FILE *out)
             rq_jsonw_key(&w, "at");
             rq_jsonw_numarr(&w, st->seat[s].at, 2, 1);
         }
+        rq_emit_seat_states_json(&w, &st->seat[s]);
         rq_jsonw_obj_end(&w);
     }
     rq_jsonw_arr_end(&w);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "emit_band.h"
+#include "network.h"
 
 static void knum_or_null(rq_jsonw *w, const char *key, double v)
 {
@@ -129,6 +130,15 @@ void rq_emit_seat_extra_json(rq_jsonw *w, const rq_results *r, size_t c, size_t 
     knum_or_null(w, "allowed_b1_s", hl->allowed_b1_s);
     knum_or_null(w, "allowed_b2_s", hl->allowed_b2_s);
     rq_jsonw_kbool(w, "outside_range", hl->h.outside_range);
+    rq_jsonw_obj_end(w);
+}
+
+void rq_emit_seat_states_json(rq_jsonw *w, const rq_rt_seat *seat)
+{
+    rq_jsonw_key(w, "states");
+    rq_jsonw_obj_begin(w);
+    rq_jsonw_kint(w, "empty", seat->empty.at.net ? (long long)seat->empty.at.net->nx : 0);
+    if (seat->has_occupant) rq_jsonw_kint(w, "occupied", (long long)seat->occupied.at.net->nx);
     rq_jsonw_obj_end(w);
 }
 

@@ -15,6 +15,8 @@ void rq_emit_model_json(rq_jsonw *w, const rq_results *r);
 void rq_emit_conf_band_json(rq_jsonw *w, const rq_results *r, size_t c);
 /* results.json: a seat's "band_worst" (with a band) and "health" (purpose health). */
 void rq_emit_seat_extra_json(rq_jsonw *w, const rq_results *r, size_t c, size_t s);
+/* results.json: a seat's "states" {empty, occupied} (of its networks). */
+void rq_emit_seat_states_json(rq_jsonw *w, const rq_rt_seat *seat);
 /* band.csv: one row per configuration and speed. */
 void rq_write_band_csv(const rq_results *r, FILE *f);
 /* The table: the mass line (and the band line), and a configuration's band line. */

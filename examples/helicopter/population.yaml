@@ -5,7 +5,8 @@ name: population
 doc: >
   "A range of biodynamic properties to account for the variability of
   different populations": every seat's occupant is the Wan-Schimmels model
-  with each of its 14 masses, stiffnesses and dampings drawn independently
+  with each of its 14 masses, stiffnesses and dampings (the seat contact
+  k_c, c_c being the cushion the body sits on) drawn independently
   per seat from a normal distribution about the published value with a
   coefficient of variation of 7.5 %, truncated at +-15 % (two standard
   deviations).  Seeded: the draws are the same on every machine.
@@ -21,12 +22,12 @@ population:
     occupant.m2: {dist: normal, cv: 0.075, within: 0.15}
     occupant.m3: {dist: normal, cv: 0.075, within: 0.15}
     occupant.m4: {dist: normal, cv: 0.075, within: 0.15}
-    occupant.k1: {dist: normal, cv: 0.075, within: 0.15}
+    occupant.k_c: {dist: normal, cv: 0.075, within: 0.15}
     occupant.k2: {dist: normal, cv: 0.075, within: 0.15}
     occupant.k3: {dist: normal, cv: 0.075, within: 0.15}
     occupant.k4: {dist: normal, cv: 0.075, within: 0.15}
     occupant.k31: {dist: normal, cv: 0.075, within: 0.15}
-    occupant.c1: {dist: normal, cv: 0.075, within: 0.15}
+    occupant.c_c: {dist: normal, cv: 0.075, within: 0.15}
     occupant.c2: {dist: normal, cv: 0.075, within: 0.15}
     occupant.c3: {dist: normal, cv: 0.075, within: 0.15}
     occupant.c4: {dist: normal, cv: 0.075, within: 0.15}

@@ -7,9 +7,8 @@ doc: >
   undamped Eq. 17 device tuned to N_b/rev), the mast vibration absorber
   (mva, Eq. 18, 2 % damping), and both (msa+mva), each rated per seat for a
   fully occupied cabin at the nominal rotor speed and over the 97-103 %
-  band of loads.yaml; and the strut absorber a designer would build for
-  that band (msa-damped: loss factor 0.05, tuned 3 % above N_b/rev), alone
-  and with the mva.
+  band of loads.yaml.  study-band.yaml adds the strut absorber a designer
+  would build for that band and rates at the band's worst.
 plant: plant.yaml
 loads: loads.yaml
 seatmap: seats.yaml
@@ -17,15 +16,6 @@ params:
   f_target: 24.75   # N_b/rev, Hz: the paper's tuning of the MSA and the MVA
   m_msa: 15.0       # tuning mass per strut, kg
   m_mva: 25.0       # mast absorber mass, kg
-  # The damped strut absorber (msa-absorber-damped.yaml).  eta is the loss
-  # factor of its springs: 0.05 is that of an elastomeric spring element
-  # (natural-rubber compounds 0.05-0.15; steel springs and flexures only
-  # 0.001-0.01, Harris' Shock and Vibration Handbook, 6th ed., ch. 33/35).
-  # With the damping the notch is shallow, so it is tuned above N_b/rev
-  # (25.5 Hz, 103 %) where it keeps the whole band below the baseline
-  # (docs/paper.md, "Rotor-speed band").
-  f_damped: 25.5
-  eta_msa: 0.05
 configurations:
   baseline: {}
   msa:
@@ -39,13 +29,5 @@ configurations:
       - {name: mva, use: ../absorbers/mva-mast-absorber.yaml, params: {m_a: m_mva}, attach: {hub: hub}}
   msa+mva:
     compose: [msa, mva]
-  msa-damped:
-    devices:
-      - {name: msad_fl, use: msa-absorber-damped.yaml, params: {f: f_damped, m_b: m_msa, eta: eta_msa}, attach: {A: strut_fl_top, B: strut_fl_bot}}
-      - {name: msad_fr, use: msa-absorber-damped.yaml, params: {f: f_damped, m_b: m_msa, eta: eta_msa}, attach: {A: strut_fr_top, B: strut_fr_bot}}
-      - {name: msad_al, use: msa-absorber-damped.yaml, params: {f: f_damped, m_b: m_msa, eta: eta_msa}, attach: {A: strut_al_top, B: strut_al_bot}}
-      - {name: msad_ar, use: msa-absorber-damped.yaml, params: {f: f_damped, m_b: m_msa, eta: eta_msa}, attach: {A: strut_ar_top, B: strut_ar_bot}}
-  msa-damped+mva:
-    compose: [msa-damped, mva]
 baseline: baseline
 rating: {purpose: comfort, exposure: 3600, rotor_speed: nominal}

@@ -104,7 +104,7 @@ static double direct_pi(const rq_rt_study *st, const rq_interface *ifc, size_t c
     size_t n = 0;
     for (size_t s = 0; s < st->nseats; s++) {
         rq_seat_result sr;
-        assert_int_equal(rq_rate_seat(st, acc + 3 * st->nh * s, &sr), RQ_OK);
+        assert_int_equal(rq_rate_seat(st, acc + 3 * st->nh * s, &sr, NULL), RQ_OK);
         if (av) av[s] = sr.a_v;
         if (occ[s]) {
             sum += sr.a_v * sr.a_v;
