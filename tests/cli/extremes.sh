@@ -17,10 +17,10 @@ expect() { # status, grep pattern, then the command
 }
 S=examples/helicopter/study.yaml
 # a load at 8.3e298 Hz (rpm = 1e300): was "study.yaml: error: bad input"
-expect 2 'loads.yaml:14:16: error: a harmonic frequency of 8.3333333333333338e+298 Hz is beyond 1e+06 Hz' \
+expect 2 'loads.yaml:25:16: error: a harmonic frequency of 8.3333333333333338e+298 Hz is beyond 1e+06 Hz' \
   "$R" run "$S" --no-report -o "$T/a" --set loads.rpm=1e300
 # an amplitude of 3.5e299 N (TOW = 1e300): was "the ISO rating failed", exit 1
-expect 2 'loads.yaml:16:26: error: a load amplitude of 3.5303939999999994e+299 is beyond 1e+12' \
+expect 2 'loads.yaml:27:26: error: a load amplitude of 3.5303939999999994e+299 is beyond 1e+12' \
   "$R" run "$S" --no-report -o "$T/b" --set loads.TOW=1e300
 # an exposure of 1e308 s: was accepted (VDV 2e76)
 expect 2 'exposure must be a positive time in seconds up to 1e+09 (32 years), got 1e+308' \

@@ -20,7 +20,8 @@ d = sys.argv[1]
 frf = json.load(open(f"{d}/frf.json"))
 run = json.load(open(f"{d}/run.json"))
 g = 9.80665
-amp = {"hub.x": 0.036 * 6400 * g, "hub.y": 0.014 * 6400 * g, "hub.z": 0.164 * 6400 * g}
+TOW = 7330.0  # examples/helicopter/loads.yaml: the take-off mass of the model
+amp = {"hub.x": 0.036 * TOW * g, "hub.y": 0.014 * TOW * g, "hub.z": 0.164 * TOW * g}
 resp = {}
 for r in frf["responses"]:
     assert r["per"] == "force" and r["quantity"] == "acceleration"

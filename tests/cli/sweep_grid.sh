@@ -48,7 +48,7 @@ kind: study
 use: $PWD/examples/helicopter/study.yaml
 sweep:
   list:
-    seat.CBN2L.occupant.m1: [36, 60]
+    seat.CBN2L.occupant.k_c: [37700, 150000]   # the cushion under the body (at N_b/rev the body mass behind it barely loads the pan)
     plant.damping.modal: [0.02, 0.02]
   results: ["baseline:a_v.CBN2L", "baseline:a_v.CBN2R", "baseline:a_v.CBN3L"]
 EOF

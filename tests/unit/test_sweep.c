@@ -165,9 +165,11 @@ static void test_overrides(void **state)
     assert_int_equal(errors, 0);
     assert_true(run_av(st, msa, ckpt1) > 2 * av0);
     rq_rt_study_free(st);
-    /* a seat's occupant and a plant field */
-    const char *p3[] = {"seat.CBN2L.occupant.m1", "plant.damping.modal"};
-    double v3[] = {60.0, 0.02};
+    /* a seat's occupant and a plant field (the occupant's cushion: at
+     * N_b/rev the body behind it barely loads the seat pan, the cushion
+     * stiffness does) */
+    const char *p3[] = {"seat.CBN2L.occupant.k_c", "plant.damping.modal"};
+    double v3[] = {150000.0, 0.02};
     st = load(p3, v3, 2, &errors);
     assert_int_equal(errors, 0);
     assert_true(fabs(run_av(st, 0, cbn2l) / occ0 - 1) > 0.03);
