@@ -35,9 +35,9 @@ static void h_num(rq_svg *w, double v, int digits)
     rq_page_text(w, "td", "n", b);
 }
 
-static const char *const sec_id[SEC_COUNT] = {"seats", "overall", "seatmaps", "frf", "weighting"};
-static const char *const sec_title[SEC_COUNT] = {"Per-seat comparison", "Overall rating", "Seat maps",
-                                                 "Frequency responses", "Weighting curves"};
+static const char *const sec_id[SEC_COUNT] = {"seats", "band", "overall", "seatmaps", "frf", "weighting"};
+static const char *const sec_title[SEC_COUNT] = {"Per-seat comparison", "Rotor-speed band", "Overall rating",
+                                                 "Seat maps", "Frequency responses", "Weighting curves"};
 
 static const char *form_name(const rq_plant *pl)
 {
@@ -101,6 +101,22 @@ static void html_summary(rq_svg *w, const rep *R)
           "PI (paper Eq. 16) of the occupancy of this run: %zu of %zu seats occupied. VDV_rel is the VDV over the "
           "baseline's at the same seat (Eq. 12); \"better\" is below 1.",
           nocc, st->nseats);
+    double mp, ms, mo;
+    rq_study_masses(st, r->occ, &mp, &ms, &mo);
+    if (mp >= 0)
+        h_fmt(w, "p", "note mass",
+              "Mass of the model: plant %.1f kg + seats %.1f kg + occupants %.1f kg = %.1f kg%s", mp, ms, mo,
+              mp + ms + mo, st->tow_kg > 0 ? "" : ".");
+    else
+        h_fmt(w, "p", "note mass", "Mass of the model: plant not known (state-space or modal); seats %.1f kg, "
+              "occupants %.1f kg%s", ms, mo, st->tow_kg > 0 ? "" : ".");
+    if (st->tow_kg > 0)
+        h_fmt(w, "p", "note mass", "The loads are scaled to a take-off mass of %.1f kg%s.", st->tow_kg,
+              mp >= 0 && fabs(st->tow_kg / (mp + ms + mo) - 1) > 0.05 ? ", more than 5 % from the model's" : "");
+    if (st->band.n)
+        h_fmt(w, "p", "note", "Rotor-speed band: %s from %.4g to %.4g %% of %.6g in %zu speeds; ratings at the %s.",
+              st->band.param, st->band.percent[0], st->band.percent[st->band.n - 1], st->band.nominal, st->band.n,
+              st->band.worst ? "band's worst (each seat at its worst speed, PI the largest)" : "nominal speed");
     rq_svg_close(w);
 }
 
@@ -538,10 +554,11 @@ rq_status rq_rep_build_html(rep *R, char **out)
     }
     rq_svg_open(&w, "nav");
     rq_page_open(&w, "ol", NULL);
-    const char *ids[] = {"summary", "seats", "overall", "seatmaps", "frf", "weighting", "model"};
-    const char *names[] = {"Summary", "Per-seat comparison (Fig. 6)", "Overall rating (Fig. 7)", "Seat maps (Fig. 8)",
-                           "Frequency responses", "Weighting curves (Fig. 1)", "Model summary and warnings"};
-    for (size_t i = 0; i < 7; i++) {
+    const char *ids[] = {"summary", "seats", "band", "overall", "seatmaps", "frf", "weighting", "model"};
+    const char *names[] = {"Summary", "Per-seat comparison (Fig. 6)", "Rotor-speed band", "Overall rating (Fig. 7)",
+                           "Seat maps (Fig. 8)", "Frequency responses", "Weighting curves (Fig. 1)",
+                           "Model summary and warnings"};
+    for (size_t i = 0; i < 8; i++) {
         rq_page_open(&w, "li", NULL);
         rq_svg_open(&w, "a");
         rq_svg_attr_fmt(&w, "href", "#%s", ids[i]);
@@ -566,6 +583,10 @@ rq_status rq_rep_build_html(rep *R, char **out)
         if (sec == SEC_SEATMAP && R->ov && R->nps < 2)
             rq_page_text(&w, "p", "note",
                          "Fewer than two passenger seats: every passenger count has one distribution.");
+        if (sec == SEC_BAND && !R->st->band.n)
+            rq_page_text(&w, "p", "note",
+                         "The loads give no rotor-speed band (rotor_speed: in the loads file), so there is no figure "
+                         "here.");
         if (sec == SEC_FRF && !R->has_frf)
             rq_page_text(&w, "p", "note", "The frequency responses could not be computed; see the warnings.");
         rq_svg_close(&w);

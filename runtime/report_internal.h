@@ -11,6 +11,7 @@
  *   report_overall.c  the extreme distributions re-rated, PI against n_p
  *                     (Fig. 7)
  *   report_seatmap.c  the seat maps (Fig. 8)
+ *   report_band.c     the rotor-speed band: PI and a_v against rotor speed
  *   report_html.c     report.html: summary, tables, the model, the figures
  * Drawing goes through runtime/plot.c, svg.c and page.c.
  */
@@ -34,7 +35,7 @@
 typedef rq_fig fig; /* runtime/page.h; section is one of SEC_* */
 
 /* The report's sections, in page order (report_html.c names them). */
-enum { SEC_SEATS, SEC_OVERALL, SEC_SEATMAP, SEC_FRF, SEC_WEIGHT, SEC_COUNT };
+enum { SEC_SEATS, SEC_BAND, SEC_OVERALL, SEC_SEATMAP, SEC_FRF, SEC_WEIGHT, SEC_COUNT };
 
 typedef struct dist { /* one seating distribution of the overall rating */
     unsigned char *occ;   /* per seat */
@@ -107,6 +108,10 @@ rq_status rq_rep_fig_overall(rep *R);
 /* plots/seatmap-CONF.svg of every configuration rated overall
  * (report_seatmap.c). */
 rq_status rq_rep_seatmaps(rep *R);
+
+/* plots/band-pi.svg and plots/band-av-CONF.svg when the study has a
+ * rotor-speed band (report_band.c). */
+rq_status rq_rep_fig_band(rep *R);
 
 /* The warnings of the run itself into R (report_html.c). */
 void rq_rep_gather_warnings(rep *R);

@@ -12,7 +12,7 @@ d = sys.argv[1]
 man = json.load(open(f"{d}/p/manifest.json"))
 assert man["kind"] == "population" and len(man["points"]) == 40
 assert len(man["parameters"]) == 140, len(man["parameters"])   # 10 seats x 14 parameters
-nominal = {"m1": 36.0, "k1": 49341.6, "c31": 909.09}
+nominal = {"m1": 36.0, "k_c": 37700.0, "c31": 909.09}   # k_c: the cushion under the body (examples/occupants/wan-schimmels-on-cushion.yaml)
 vals = {}
 for i, p in enumerate(man["parameters"]):
     vals.setdefault(p.split(".")[-1], []).extend(pt["values"][i] for pt in man["points"])

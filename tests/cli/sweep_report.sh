@@ -295,7 +295,7 @@ population:
   per_seat: false
   params:
     occupant.m1: {dist: normal, cv: 0.1, within: 0.2}
-    occupant.k1: {dist: normal, cv: 0.1, within: 0.2}
+    occupant.k_c: {dist: normal, cv: 0.1, within: 0.2}
   results: ["pi"]
 EOF
 "$R" sweep "$T/pop.yaml" -o "$T/pop" --jobs 2 --quiet
