@@ -83,12 +83,40 @@ PY
 # rating: {rotor_speed: worst}
 sed 's/rotor_speed: nominal}/rotor_speed: worst}/' "$H/study.yaml" > "$H/study-worst.yaml"
 grep -q 'rotor_speed: worst' "$H/study-worst.yaml" || fail "sed"
-"$R" run "$H/study-worst.yaml" -o "$T/w" --no-report > "$T/w.txt" || fail "run, worst"
+"$R" run "$H/study-worst.yaml" -o "$T/w" > "$T/w.txt" || fail "run, worst"
 grep -q "rated at the band's worst" "$T/w.txt" || fail "worst line"
 python3 - "$T/a/results.json" "$T/w/results.json" <<'PY' || fail "worst-case rating"
-import json, sys
+import json, re, sys
+import jsonschema
 a, w = (json.load(open(p)) for p in sys.argv[1:3])
+schema = json.load(open("schemas/results.output.schema.json"))
+jsonschema.validate(a, schema)
+jsonschema.validate(w, schema)
 assert w["rotor_speed"]["rating"] == "worst"
+# the report's band figures carry the run's band values
+d = sys.argv[2].rsplit("/", 1)[0]
+pct = w["rotor_speed"]["percent"]
+def marks(path):
+    svg = open(path).read()
+    out = {}
+    for m in re.finditer(r'<circle[^>]*class="band"[^>]*>', svg):
+        t = m.group(0)
+        ser = re.search(r'data-series="([^"]*)"', t).group(1)
+        p = float(re.search(r'data-percent="([^"]*)"', t).group(1))
+        v = float(re.search(r'data-value="([^"]*)"', t).group(1))
+        out.setdefault(ser.replace("&#43;", "+"), []).append((p, v))
+    return out
+pi = marks(d + "/plots/band-pi.svg")
+assert set(pi) == set(w["configurations"]), sorted(pi)
+for c, pts in pi.items():
+    want = w["configurations"][c]["band"]["pi"]
+    assert [p for p, _ in pts] == pct
+    assert all(abs(v - x) <= 1e-9 * x for (_, v), x in zip(pts, want)), c
+av = marks(d + "/plots/band-av-msa.svg")
+for s, pts in av.items():
+    want = w["configurations"]["msa"]["band"]["seats"][s]["a_v"]
+    assert all(abs(v - x) <= 1e-9 * x for (_, v), x in zip(pts, want)), s
+assert len(av) == len(w["seats"])
 base = a["baseline"]
 for c, ca in a["configurations"].items():
     cw = w["configurations"][c]

@@ -24,7 +24,9 @@ grep -q 'comfort (ISO' "$T/h.txt" && fail "comfort heading in a health run"
 grep -q 'uncomfortable' "$T/h.txt" && fail "comfort classes in a health run"
 python3 - "$T/c/results.json" "$T/h/results.json" <<'PY' || fail "Annex B values"
 import json, math, sys
+import jsonschema
 c, h = (json.load(open(p)) for p in sys.argv[1:3])
+jsonschema.validate(h, json.load(open("schemas/results.output.schema.json")))
 T = 14400.0
 assert h["rating"]["purpose"] == "health" and h["rating"]["exposure_s"] == T
 ref = 8 * 3600.0
