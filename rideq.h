@@ -883,7 +883,9 @@ typedef struct rq_seat_rating {
 RQ_API void rq_results_seat(const rq_results *r, size_t conf, size_t seat, rq_seat_rating *out);
 /* Complex peak acceleration at a seat's rating point (m/s^2), axis 0..2. */
 RQ_API void rq_results_acc(const rq_results *r, size_t conf, size_t seat, size_t h, int axis, double *re, double *im);
-/* Performance index (paper Eq. 16) of the occupancy used. */
+/* Performance index (paper Eq. 16) of the occupancy used (with rating
+ * rotor_speed: worst, the largest over the loads' rotor-speed band, and
+ * rq_results_seat each seat at its worst speed; docs/studies.md). */
 RQ_API double rq_results_pi(const rq_results *r, size_t conf);
 /* Reciprocal condition estimate of the coupled system, smallest over harmonics. */
 RQ_API double rq_results_rcond(const rq_results *r, size_t conf);

@@ -9,10 +9,11 @@ doc: >
   varies `airspeed` as loads.airspeed together with plant.airspeed.
 params:
   airspeed: 80   # kt
-  TOW: 6400.0    # take-off weight, kg
+  TOW: 7330.0    # take-off mass, kg: the example with a full cabin (../loads.yaml)
   rpm: 297.0
   N_b: 5
   level: "0.35 + 0.45*exp(-((airspeed - 30)/18)^2) + 0.65*(airspeed/150)^4"
+take_off_mass: TOW
 harmonics:
   - name: Nb_rev
     frequency: "N_b*rpm/60"
