@@ -2,14 +2,18 @@ rideq: 1
 kind: study
 name: example-helicopter
 doc: >
-  The paper's main job on the example helicopter: the baseline, one
-  mass-spring absorber per gearbox strut (msa), the mast vibration absorber
-  (mva), and both (msa+mva), each rated per seat for a fully occupied cabin.
+  The paper's main job on the example helicopter (docs/paper.md): the
+  baseline, one mass-spring absorber per gearbox strut (msa, the paper's
+  undamped Eq. 17 device tuned to N_b/rev), the mast vibration absorber
+  (mva, Eq. 18, 2 % damping), and both (msa+mva), each rated per seat for a
+  fully occupied cabin at the nominal rotor speed and over the 97-103 %
+  band of loads.yaml.  study-band.yaml adds the strut absorber a designer
+  would build for that band and rates at the band's worst.
 plant: plant.yaml
 loads: loads.yaml
 seatmap: seats.yaml
 params:
-  f_target: 24.75   # N_b/rev, Hz
+  f_target: 24.75   # N_b/rev, Hz: the paper's tuning of the MSA and the MVA
   m_msa: 15.0       # tuning mass per strut, kg
   m_mva: 25.0       # mast absorber mass, kg
 configurations:
@@ -26,4 +30,4 @@ configurations:
   msa+mva:
     compose: [msa, mva]
 baseline: baseline
-rating: {purpose: comfort, exposure: 3600}
+rating: {purpose: comfort, exposure: 3600, rotor_speed: nominal}
