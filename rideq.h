@@ -79,6 +79,10 @@ typedef enum rq_status {
 RQ_API const char *rq_version(void);
 RQ_API int rq_version_number(void);
 RQ_API const char *rq_status_string(rq_status st);
+/* sizeof of the public struct named type ("rq_run_options", ...), 0 for a
+ * name that is not one: lets a binding that mirrors the structs (the
+ * Python package) check its layout against this library at load time. */
+RQ_API size_t rq_abi_sizeof(const char *type);
 
 /* The one process-wide setting rideq has, and no library call changes it
  * behind the caller's back: the number of threads the BLAS (OpenBLAS) uses

@@ -58,7 +58,8 @@ struct rq_results {
     struct rq_frf_pole_note *poles;
     int monolithic;
     unsigned char *occ;   /* occupancy used, per seat */
-    rq_conf_result *conf; /* st->nconf */
+    rq_conf_result *conf; /* nconf (st->nconf) */
+    size_t nconf;         /* kept so that freeing needs no study */
     double *pi;           /* paper Eq. 16 per configuration */
     const struct rq_overall *overall; /* borrowed (rq_results_set_overall), or NULL */
     size_t noverrides;                /* rq_results_set_overrides (borrowed) */

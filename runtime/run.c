@@ -144,7 +144,7 @@ long rq_study_find_seat(const rq_study *st, const char *name)
 void rq_results_free(rq_results *r)
 {
     if (!r) return;
-    for (size_t c = 0; r->conf && c < r->st->nconf; c++) {
+    for (size_t c = 0; r->conf && c < r->nconf; c++) {
         rq_free(r->conf[c].seat);
         rq_free(r->conf[c].acc);
         rq_free(r->conf[c].failure);
@@ -224,6 +224,7 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
     r->monolithic = o->monolithic;
     r->occ = rq_malloc(st->nseats + 1);
     r->conf = rq_calloc(st->nconf + 1, sizeof *r->conf);
+    r->nconf = st->nconf;
     r->pi = rq_calloc(st->nconf + 1, sizeof *r->pi);
     if (!r->occ || !r->conf || !r->pi) goto fail;
     const unsigned char *want = o->occupied ? o->occupied : st->eval_occ;

@@ -174,7 +174,8 @@ class SeatRating(Structure):
 class OverallOptions(Structure):
     _fields_ = [("nthreads", c_int), ("method", c_int), ("exhaustive_max", c_size_t), ("refactor_depth", c_uint),
                 ("restarts", c_uint), ("samples", c_uint), ("seed", c_ulonglong), ("conf", c_long),
-                ("progress", c_void_p), ("stop", c_void_p), ("ctx", c_void_p), ("visit", c_void_p)]
+                ("progress", c_void_p), ("budget_s", c_double), ("chosen", c_void_p), ("stop", c_void_p),
+                ("ctx", c_void_p), ("visit", c_void_p)]
 
 
 class OverallRow(Structure):
@@ -211,6 +212,33 @@ class OptimizeReport(Structure):
     _fields_ = [("nvar", c_size_t), ("x", c_double * OPT_MAX_VARS), ("f", c_double), ("evaluations", c_int),
                 ("points", c_int), ("stop", c_char_p), ("seconds", c_double)]
 
+
+# Every mirrored struct against the library's own sizeof (rq_abi_sizeof):
+# a layout that drifted from rideq.h would let the library write past a
+# Python-owned buffer, so refuse to load instead.
+_STRUCTS = {"rq_diagnostic": Diagnostic, "rq_diagnostic_note": DiagnosticNote,
+            "rq_statespace_view": StatespaceView, "rq_net_mode": NetMode, "rq_iso_params": IsoParams,
+            "rq_iso_accuracy": IsoAccuracy, "rq_iso_metrics": IsoMetrics, "rq_iso_rater_opts": IsoRaterOpts,
+            "rq_iso_health_zone": IsoHealthZone, "rq_iso_health": IsoHealth,
+            "rq_iso_harmonic_axis": IsoHarmonicAxis, "rq_iso_harmonic_metrics": IsoHarmonicMetrics,
+            "rq_iso_harmonic_result": IsoHarmonicResult, "rq_iso_rate_request": IsoRateRequest,
+            "rq_iso_channel_report": IsoChannelReport, "rq_iso_report": IsoReport, "rq_run_options": RunOptions,
+            "rq_seat_rating": SeatRating, "rq_overall_options": OverallOptions, "rq_overall_row": OverallRow,
+            "rq_overall_stats": OverallStats, "rq_report_options": ReportOptions,
+            "rq_batch_options": BatchOptions, "rq_batch_report": BatchReport, "rq_optimize_report": OptimizeReport}
+
+
+def _check_abi():
+    lib.rq_abi_sizeof.restype = ctypes.c_size_t
+    lib.rq_abi_sizeof.argtypes = [c_char_p]
+    bad = ["%s: %d bytes here, %d in the library" % (n, ctypes.sizeof(t), lib.rq_abi_sizeof(n.encode()))
+           for n, t in _STRUCTS.items() if ctypes.sizeof(t) != lib.rq_abi_sizeof(n.encode())]
+    if bad:
+        raise ImportError("rideq: the package's structs do not match %s (%s); use the package of the same "
+                          "build" % (path, "; ".join(bad)))
+
+
+_check_abi()
 
 # ---- functions --------------------------------------------------------------
 

@@ -15,6 +15,9 @@ from util import ROOT, cli, cli_json, cplx, path, same
 STUDY = "examples/helicopter/study.yaml"
 
 
+JSON_ONLY = {"band_worst"}
+
+
 def seat_json(s):
     """A SeatResult as results.json writes a seat."""
     return {"occupied": s.occupied, "role": s.role, "a_w": dict(zip("xyz", s.a_w.tolist())), "a_v": s.a_v,
@@ -40,7 +43,11 @@ class TestRun(unittest.TestCase):
             same(self, c.rcond_min, rc["rcond_min"], name + ".rcond_min")
             self.assertEqual(list(c.seats), list(rc["seats"]))
             for sname, s in c.seats.items():
-                same(self, seat_json(s), rc["seats"][sname], "%s.%s" % (name, sname))
+                mine = seat_json(s)
+                theirs = rc["seats"][sname]
+                # the rotor-speed band's worst case is read from res.json() only
+                self.assertLessEqual(set(theirs) - set(mine), JSON_ONLY, "%s.%s keys" % (name, sname))
+                same(self, mine, {k: v for k, v in theirs.items() if k not in JSON_ONLY}, "%s.%s" % (name, sname))
         # the whole document, as the library prints it for Python
         same(self, res.json(), ref, "results.json")
 
