@@ -94,8 +94,20 @@ RQ_API int rq_blas_set_threads(int n);
 
 /* ---- writing outputs (runtime/jsonw.c, runtime/atomic.c) ---------------- */
 
+/* The shortest decimal that reads back as the same double (strtod gives the
+ * identical bits), "%.*g" style with the fewest significant digits from 1 to
+ * 17: 0.55 as "0.55", not "0.55000000000000004"; 100 as "100" (an integer
+ * part below 1e21 written out), 1.5e-05 and 1e+21 in exponent form (as
+ * "%g" and ECMAScript write them); -0.0 as "-0".  The decimal
+ * point is always '.', whatever the locale (the locale is neither read for
+ * the result nor changed).  buf holds at least RQ_NUM_BUFSIZE bytes; returns
+ * the length written (no NaN or infinity expected: they are written as
+ * "nan", "inf", "-inf"). */
+#define RQ_NUM_BUFSIZE 32
+RQ_API int rq_num_format(char buf[RQ_NUM_BUFSIZE], double v);
+
 /* A streaming JSON writer, the one every rideq output goes through: numbers
- * with 17 significant digits (every double round-trips), a non-finite
+ * in their shortest round-trip form (rq_num_format), a non-finite
  * number never written (it becomes null and sets `nonfinite`, so the caller
  * can fail instead of printing NaN), two-space indentation, arrays of
  * numbers on one line.  Caller-allocated (like libyaml's emitter): init,

@@ -194,8 +194,13 @@ done:
 
 static void csv_num(FILE *f, double v)
 {
-    if (isfinite(v)) fprintf(f, ",%.17g", v);
-    else fputc(',', f);
+    char b[RQ_NUM_BUFSIZE];
+    if (isfinite(v)) {
+        rq_num_format(b, v);
+        fprintf(f, ",%s", b);
+    } else {
+        fputc(',', f);
+    }
 }
 
 static int cmp_double(const void *a, const void *b)

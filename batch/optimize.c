@@ -130,8 +130,9 @@ static int write_outputs(const optx *c, const char *dir, const double *x, double
     fprintf(fc, ",%s\n", b->objective.name);
     for (size_t i = 0; i < c->nhist; i++) {
         fprintf(fc, "%zu", i + 1);
-        for (size_t k = 0; k < n; k++) fprintf(fc, ",%.17g", c->hx[i * n + k]);
-        if (isfinite(c->hf[i])) fprintf(fc, ",%.17g\n", c->hf[i]);
+        char num[RQ_NUM_BUFSIZE];
+        for (size_t k = 0; k < n; k++) fprintf(fc, ",%s", (rq_num_format(num, c->hx[i * n + k]), num));
+        if (isfinite(c->hf[i])) fprintf(fc, ",%s\n", (rq_num_format(num, c->hf[i]), num));
         else fprintf(fc, ",\n");
     }
     if (rq_atomic_commit(&ac) != 0) goto done;

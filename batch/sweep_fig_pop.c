@@ -279,7 +279,9 @@ rq_status rq_srep_fig_history(srep *R, double *xs, double *ys)
     }
     if (best != (size_t)-1) {
         char tip[200];
-        snprintf(tip, sizeof tip, "best: evaluation %zu, %s = %.17g", best + 1, b->objective.name, R->hf[best]);
+        char num[RQ_NUM_BUFSIZE];
+        rq_num_format(num, R->hf[best]);
+        snprintf(tip, sizeof tip, "best: evaluation %zu, %s = %s", best + 1, b->objective.name, num);
         rq_svg_open(&w, "g");
         rq_svg_attr(&w, "class", "optimum");
         rq_svg_attr_fmt(&w, "data-eval", "%zu", best + 1);

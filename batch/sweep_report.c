@@ -293,7 +293,9 @@ static rq_status build_html(srep *R, const size_t *amin, char **out)
         h_fmt(&w, "p", "meta", "%s %s with NLopt %s \xC2\xB7 %d evaluations \xC2\xB7 stopped: %s \xC2\xB7 rideq %s",
               b->maximize ? "maximise" : "minimise", b->objective.name, b->method == RQ_OPT_COBYLA ? "COBYLA" : "BOBYQA",
               R->evals, R->stop ? R->stop : "", rq_version());
-        h_fmt(&w, "p", "meta", "optimum %s = %.17g at %s", b->objective.name, R->fopt, vars);
+        char fopt[RQ_NUM_BUFSIZE];
+        rq_num_format(fopt, R->fopt);
+        h_fmt(&w, "p", "meta", "optimum %s = %s at %s", b->objective.name, fopt, vars);
     } else {
         char par[600];
         size_t off = 0;

@@ -158,13 +158,15 @@ static int model_frf(const rq_cli_limits *lim, const char *file, const char *con
         }
         printf("\n");
         for (size_t k = 0; k < nf; k++) {
-            printf(csv ? "%.17g" : "%14.6g", f[k]);
+            char num[RQ_NUM_BUFSIZE], num2[RQ_NUM_BUFSIZE];
+            if (csv) printf("%s", (rq_num_format(num, f[k]), num));
+            else printf("%14.6g", f[k]);
             for (size_t i = 0; i < n; i++) {
                 if (!keep[i]) continue;
                 const char *d, *o, *q;
                 const double *re, *im;
                 rq_frf_table_entry(t, i, &d, &o, &q, &re, &im);
-                if (csv) printf(",%.17g,%.17g", re[k], im[k]);
+                if (csv) printf(",%s,%s", (rq_num_format(num, re[k]), num), (rq_num_format(num2, im[k]), num2));
                 else printf(" %22.6g %9.2f", hypot(re[k], im[k]), atan2(im[k], re[k]) * 180.0 / 3.14159265358979323846);
             }
             printf("\n");

@@ -217,7 +217,13 @@ static int cmd_weights(int argc, char **argv)
     } else if (csv) {
         if (digital) fprintf(stderr, "rideq: %s\n", note);
         printf("frequency_hz,factor,phase_deg\n");
-        for (size_t i = 0; i < n; i++) printf("%.17g,%.17g,%.17g\n", f[i], fac[i], ph[i]);
+        for (size_t i = 0; i < n; i++) {
+            char a[RQ_NUM_BUFSIZE], b[RQ_NUM_BUFSIZE], c[RQ_NUM_BUFSIZE];
+            rq_num_format(a, f[i]);
+            rq_num_format(b, fac[i]);
+            rq_num_format(c, ph[i]);
+            printf("%s,%s,%s\n", a, b, c);
+        }
     } else {
         printf("# %s%s, %s\n", name, bl ? " (band-limiting part)" : "", digital ? note : "analogue H(j 2 pi f)");
         printf("%-24s %-24s %s\n", "frequency_hz", "factor", "phase_deg");

@@ -244,7 +244,12 @@ static int write_json(const rq_results *r, FILE *out)
 
 void rq_results_print_json(const rq_results *r, FILE *out) { write_json(r, out); }
 
-static void csv_num(FILE *f, double v) { fprintf(f, ",%.17g", v == 0 ? 0.0 : v); }
+static void csv_num(FILE *f, double v)
+{
+    char b[RQ_NUM_BUFSIZE];
+    rq_num_format(b, v == 0 ? 0.0 : v);
+    fprintf(f, ",%s", b);
+}
 
 static void write_csv(const rq_results *r, FILE *f)
 {
@@ -291,8 +296,10 @@ static int write_overall_csv(const rq_results *r, FILE *f)
             rq_overall_get_row(ov, k, n, &row);
             if (!isfinite(row.pi_min) || !isfinite(row.pi_max) || !isfinite(row.pi_mean) || !isfinite(row.pi_std))
                 return -1;
-            fprintf(f, "%s,%zu,%llu,%.17g,%d", st->conf[rq_overall_config(ov, k)].name, row.n_p, row.distributions,
-                    row.total, row.exhaustive);
+            char tot[RQ_NUM_BUFSIZE];
+            rq_num_format(tot, row.total == 0 ? 0.0 : row.total);
+            fprintf(f, "%s,%zu,%llu,%s,%d", st->conf[rq_overall_config(ov, k)].name, row.n_p, row.distributions, tot,
+                    row.exhaustive);
             csv_num(f, row.pi_min);
             csv_num(f, row.pi_max);
             csv_num(f, row.pi_mean);

@@ -2,8 +2,8 @@
  * export.c — Matrix Market and MAT-file writers; see export.h.
  *
  * Matrix Market: "%%MatrixMarket matrix array real general", the header
- * line "rows cols", then the entries column by column with %.17g so that
- * every double round-trips (Boisvert, Pozo, Remington, "The Matrix Market
+ * line "rows cols", then the entries column by column in the shortest form
+ * that round-trips (rq_num_format), so that every double reads back (Boisvert, Pozo, Remington, "The Matrix Market
  * Exchange Formats", NIST 1996).  MAT-files: libmatio, version 5 format,
  * uncompressed, readable by MATLAB, Octave and scipy.io.loadmat.
  */
@@ -38,7 +38,11 @@ static int write_one_mtx(const char *path, const rq_export_matrix *m, const char
     names_comment(f, "columns", m->col_names, m->cols);
     fprintf(f, "%zu %zu\n", m->rows, m->cols);
     for (size_t j = 0; j < m->cols; j++)
-        for (size_t i = 0; i < m->rows; i++) fprintf(f, "%.17g\n", m->v[i + j * m->ld]);
+        for (size_t i = 0; i < m->rows; i++) {
+            char b[RQ_NUM_BUFSIZE];
+            rq_num_format(b, m->v[i + j * m->ld]);
+            fprintf(f, "%s\n", b);
+        }
     return rq_atomic_commit(&a);
 }
 

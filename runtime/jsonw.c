@@ -4,7 +4,87 @@
 #include "jsonw.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+
+/* p significant digits into b (in the locale's own notation, which strtod
+ * reads back in the same thread); 1 when it reads back as the same bits. */
+static int try_digits(char *b, size_t n, int p, double v)
+{
+    snprintf(b, n, "%.*g", p, v);
+    double r = strtod(b, NULL);
+    return memcmp(&r, &v, sizeof v) == 0;
+}
+
+/*
+ * Shortest round-trip form.  The rounding interval of a double (the reals
+ * that read back as it) is symmetric about it except when its significand
+ * is exactly a power of two (below it the spacing halves).  With a
+ * symmetric interval "p digits read back" implies "p + 1 digits read back"
+ * (the correctly rounded (p+1)-digit decimal is no farther from v than the
+ * p-digit one, and on either side the same distance is enough), so the
+ * fewest digits are found by bisection over 1..17; at a power of two every
+ * p is tried in turn.  17 digits always read back (IEEE 754, 5.12.2).
+ * Written as "%.*g" with those p digits (exponent form below 1e-4),
+ * except that up to 1e21 an integer part is written out with its zeros
+ * ("100", not "1e+02").
+ *
+ * The locale: snprintf and strtod are both run in the calling thread's
+ * locale, so the round trip is exact there, and the decimal point the
+ * locale wrote (the bytes of a %g result that are not digits, sign or
+ * exponent) becomes '.'.  Nothing is read from or set on the locale.
+ */
+int rq_num_format(char buf[RQ_NUM_BUFSIZE], double v)
+{
+    char b[64];
+    if (!isfinite(v)) {
+        const char *t = isnan(v) ? "nan" : v < 0 ? "-inf" : "inf";
+        strcpy(buf, t);
+        return (int)strlen(t);
+    }
+    int e;
+    int pow2 = v == 0 || fabs(frexp(v, &e)) == 0.5;
+    int p = 17;
+    if (pow2) {
+        for (p = 1; p < 17; p++)
+            if (try_digits(b, sizeof b, p, v)) break;
+    } else {
+        int lo = 1, hi = 17; /* hi reads back; every p < lo does not */
+        while (lo < hi) {
+            int mid = (lo + hi) / 2;
+            if (try_digits(b, sizeof b, mid, v)) hi = mid;
+            else lo = mid + 1;
+        }
+        p = hi;
+    }
+    /* "%.1g" writes 100 as "1e+02": below 1e21 the p digits are written
+     * out with their zeros, as ECMAScript's Number::toString does (the same
+     * decimal, so it reads back the same). */
+    snprintf(b, sizeof b, "%.*e", p - 1, v);
+    const char *ex = strchr(b, 'e');
+    int x = ex ? atoi(ex + 1) : 0;
+    if (x >= p && x < 21) {
+        int n = 0;
+        for (const char *c = b; c < ex; c++)
+            if (*c == '-' || (*c >= '0' && *c <= '9')) buf[n++] = *c;
+        for (int z = p; z <= x; z++) buf[n++] = '0';
+        buf[n] = '\0';
+        return n;
+    }
+    snprintf(b, sizeof b, "%.*g", p, v);
+    int n = 0, dot = 0;
+    for (const char *c = b; *c && n < RQ_NUM_BUFSIZE - 1; c++) {
+        if ((*c >= '0' && *c <= '9') || *c == '-' || *c == '+' || *c == 'e') {
+            buf[n++] = *c;
+            dot = 0;
+        } else if (!dot) {
+            buf[n++] = '.';
+            dot = 1;
+        }
+    }
+    buf[n] = '\0';
+    return n;
+}
 
 void rq_jsonw_init(rq_jsonw *w, FILE *out)
 {
@@ -102,7 +182,9 @@ void rq_jsonw_num(rq_jsonw *w, double v)
         return;
     }
     if (v == 0) v = 0; /* no "-0" */
-    fprintf(w->out, "%.17g", v);
+    char b[RQ_NUM_BUFSIZE];
+    rq_num_format(b, v);
+    fputs(b, w->out);
 }
 
 void rq_jsonw_int(rq_jsonw *w, long long v)

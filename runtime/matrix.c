@@ -57,7 +57,11 @@ rq_status rq_matrix_write_mtx(const char *path, const rq_matrix *m, const char *
         c += k + (nl ? 1 : 0);
     }
     fprintf(f, "%zu %zu\n", m->rows, m->cols);
-    for (size_t k = 0; k < m->rows * m->cols; k++) fprintf(f, "%.17g\n", m->v[k]);
+    for (size_t k = 0; k < m->rows * m->cols; k++) {
+        char b[RQ_NUM_BUFSIZE];
+        rq_num_format(b, m->v[k]);
+        fprintf(f, "%s\n", b);
+    }
     return rq_atomic_commit(&a) == 0 ? RQ_OK : RQ_ERR_IO;
 }
 

@@ -17,9 +17,9 @@ typedef struct rq_matrix {
     double *v; /* column-major, ld = rows; rq_malloc'ed; NULL when rows * cols == 0 */
 } rq_matrix;
 
-/* Dense `array real general` with %.17g (reads back bit for bit), comment
- * lines (may be NULL; split at newlines) after the header; written atomically
- * (runtime/atomic.h).  RQ_OK or RQ_ERR_IO (errno set). */
+/* Dense `array real general`, numbers in the shortest form that reads back
+ * bit for bit (rq_num_format), comment lines (may be NULL; split at
+ * newlines) after the header; written atomically (runtime/atomic.h).  RQ_OK or RQ_ERR_IO (errno set). */
 rq_status rq_matrix_write_mtx(const char *path, const rq_matrix *m, const char *comment);
 
 /* nvars double matrices named names[k] in one MAT-file, v7.3 (HDF5) when v73

@@ -531,9 +531,11 @@ rq_status rq_rep_build_html(rep *R, char **out)
         char ov[900];
         size_t n = 0;
         ov[0] = '\0';
-        for (size_t k = 0; k < r->noverrides && n < sizeof ov; k++)
-            n += (size_t)snprintf(ov + n, sizeof ov - n, "%s%s = %.17g", k ? ", " : "", r->override_path[k],
-                                  r->override_value[k]);
+        for (size_t k = 0; k < r->noverrides && n < sizeof ov; k++) {
+            char num[RQ_NUM_BUFSIZE];
+            rq_num_format(num, r->override_value[k]);
+            n += (size_t)snprintf(ov + n, sizeof ov - n, "%s%s = %s", k ? ", " : "", r->override_path[k], num);
+        }
         h_fmt(&w, "p", "meta", "parameters overridden for this run: %s", ov);
     }
     rq_svg_open(&w, "nav");

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "mem.h"
+#include "rideq.h"
 
 void rq_svg_init(rq_svg *w, const char *id_prefix)
 {
@@ -204,9 +205,9 @@ void rq_svg_attr_num(rq_svg *w, const char *name, double v)
 
 void rq_svg_attr_val(rq_svg *w, const char *name, double v)
 {
-    char b[40];
+    char b[RQ_NUM_BUFSIZE];
     v = finite_or_flag(w, v);
-    snprintf(b, sizeof b, "%.17g", v == 0 ? 0.0 : v);
+    rq_num_format(b, v == 0 ? 0.0 : v);
     rq_svg_attr(w, name, b);
 }
 

@@ -61,7 +61,7 @@ void rq_svg_open(rq_svg *w, const char *tag);
 void rq_svg_attr(rq_svg *w, const char *name, const char *value);
 /* A coordinate or length: rounded to 0.01, trailing zeros dropped. */
 void rq_svg_attr_num(rq_svg *w, const char *name, double v);
-/* A data value written to round-trip (%.17g), for tests and tooltips. */
+/* A data value written to round-trip (rq_num_format), for tests and tooltips. */
 void rq_svg_attr_val(rq_svg *w, const char *name, double v);
 /* printf-style attribute value (escaped after formatting). */
 void rq_svg_attr_fmt(rq_svg *w, const char *name, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
