@@ -36,9 +36,11 @@ const char *rq_cli_optval(int argc, char **argv, int *i, const char *opt, const 
  * malloc'ed; the caller frees it with free(). */
 int rq_cli_parse_double(const char *text, double *out);
 int rq_cli_parse_list(const char *text, double **out, size_t *n);
-/* Frequencies from --freq or --from/--to/--points [--log]. */
+/* Frequencies from --freq or --from/--to/--points [--log] (the three all
+ * given); -1 with a message in err that names the value and what is wrong
+ * with it ("--freq item 2 'x' is not a number"). */
 int rq_cli_freq_grid(const char *list, const char *from, const char *to, const char *points,
-                     int log, double **out, size_t *n);
+                     int log, double **out, size_t *n, char *err, size_t errlen);
 /* Input limits given on the command line (--max-errors N, --limit NAME=N
  * with NAME one of file-bytes, depth, nodes, alias-nodes, expr-depth,
  * string-bytes). */

@@ -250,8 +250,9 @@ int rq_cmd_frf(int argc, char **argv)
         rq_cli_usage_error(usage, "frf needs --freq LIST or --from A --to B --points N");
         goto out;
     }
-    if (rq_cli_freq_grid(freq, from, to, points, logg, &f, &nf) != 0) {
-        rq_cli_usage_error(usage, "bad frequency list or grid (numbers, B >= A, N >= 1, A > 0 with --log)");
+    char gerr[300];
+    if (rq_cli_freq_grid(freq, from, to, points, logg, &f, &nf, gerr, sizeof gerr) != 0) {
+        rq_cli_usage_error(usage, "%s", gerr);
         goto out;
     }
     for (size_t k = 0; k < nf; k++)

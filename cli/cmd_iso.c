@@ -127,9 +127,9 @@ static int cmd_weights(int argc, char **argv)
     if (digital && w == RQ_W_NONE) return rq_cli_usage_error(u, "weighting 'none' has no digital filter");
     double *f = NULL;
     size_t n = 0;
-    if (rq_cli_freq_grid(freq, from, to, points, logsp, &f, &n))
-        return rq_cli_usage_error(u, "bad frequency list or grid (need finite numbers, --to >= --from, "
-                                     "1 <= --points <= 1e7%s)", logsp ? ", --from > 0 with --log" : "");
+    char gerr[300];
+    if (rq_cli_freq_grid(freq, from, to, points, logsp, &f, &n, gerr, sizeof gerr))
+        return rq_cli_usage_error(u, "%s", gerr);
     for (size_t i = 0; i < n; i++)
         if (f[i] < 0 || (digital && !(f[i] < fs / 2))) {
             int r = rq_cli_usage_error(u, digital ? "frequency %.17g Hz is not in [0, fs/2)" : "frequency %.17g Hz is negative",

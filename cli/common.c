@@ -78,15 +78,72 @@ int rq_cli_parse_list(const char *text, double **out, size_t *n)
     return 0;
 }
 
-int rq_cli_freq_grid(const char *list, const char *from, const char *to, const char *points,
-                     int log_, double **out, size_t *n)
+/* text as a number for option opt; a message naming what is wrong in err. */
+static int grid_number(const char *opt, const char *text, double *v, char *err, size_t errlen)
 {
-    if (list) return rq_cli_parse_list(list, out, n);
+    char *end;
+    errno = 0;
+    *v = strtod(text, &end);
+    if (end == text || *end != '\0') snprintf(err, errlen, "%s '%s' is not a number", opt, text);
+    else if (errno == ERANGE && fabs(*v) > 1) snprintf(err, errlen, "%s '%s' is out of range", opt, text);
+    else if (!isfinite(*v)) snprintf(err, errlen, "%s '%s' is not a finite number", opt, text);
+    else return 0;
+    return -1;
+}
+
+int rq_cli_freq_grid(const char *list, const char *from, const char *to, const char *points,
+                     int log_, double **out, size_t *n, char *err, size_t errlen)
+{
+    snprintf(err, errlen, "out of memory");
+    if (list) {
+        size_t cap = 1;
+        for (const char *p = list; *p; p++) cap += *p == ',';
+        double *v = malloc(cap * sizeof *v);
+        char *copy = strdup(list);
+        if (!v || !copy) {
+            free(v);
+            free(copy);
+            return -1;
+        }
+        size_t k = 0;
+        int bad = 0;
+        for (char *tok = copy, *next; !bad && tok; tok = next, k++) {
+            next = strchr(tok, ',');
+            if (next) *next++ = '\0';
+            char opt[40];
+            snprintf(opt, sizeof opt, "--freq item %zu", k + 1);
+            if (!*tok) {
+                snprintf(err, errlen, "%s is empty (a frequency between two commas, or none at all)", opt);
+                bad = 1;
+            } else if (grid_number(opt, tok, &v[k], err, errlen) != 0) {
+                bad = 1;
+            }
+        }
+        free(copy);
+        if (bad) {
+            free(v);
+            return -1;
+        }
+        *out = v;
+        *n = k;
+        return 0;
+    }
     double a, b, np;
-    if (!from || !to || !points || rq_cli_parse_double(from, &a) || rq_cli_parse_double(to, &b) ||
-        rq_cli_parse_double(points, &np) || np < 1 || np > 1e7 || np != floor(np) || b < a ||
-        (log_ && a <= 0))
+    if (grid_number("--from", from, &a, err, errlen) || grid_number("--to", to, &b, err, errlen) ||
+        grid_number("--points", points, &np, err, errlen))
         return -1;
+    if (np < 1 || np > 1e7 || np != floor(np)) {
+        snprintf(err, errlen, "--points must be a whole number from 1 to 10000000, got '%s'", points);
+        return -1;
+    }
+    if (b < a) {
+        snprintf(err, errlen, "--to %s is below --from %s (the grid runs upwards)", to, from);
+        return -1;
+    }
+    if (log_ && a <= 0) {
+        snprintf(err, errlen, "--log needs --from above 0, got '%s'", from);
+        return -1;
+    }
     size_t m = (size_t)np;
     double *v = malloc(m * sizeof *v);
     if (!v) return -1;

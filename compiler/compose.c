@@ -12,6 +12,7 @@
  * Either way an output "rating" (acceleration of the rating node in z) is
  * added, and the declared outputs of both are kept.
  */
+#include <stdio.h>
 #include <string.h>
 
 #include "front.h"
@@ -21,7 +22,7 @@
 
 rq_status rq_net_seat(rq_session *s, const rq_network *seat, const char *floor_node, const rq_network *occ,
                       const char *occ_port, const char *surface_node, const char *rate_node, rq_span span,
-                      rq_network **out)
+                      rq_span rate_span, rq_network **out)
 {
     *out = NULL;
     const double *Ms, *Cs, *Ks, *Mo = NULL, *Co = NULL, *Ko = NULL;
@@ -38,13 +39,31 @@ rq_status rq_net_seat(rq_session *s, const rq_network *seat, const char *floor_n
         rc = RQ_ERR_NOMEM;
         goto done;
     }
+    if (occ && rq_network_find_port(occ, occ_port) < 0) {
+        rq_diag *d = rq_error(s, span, "occupant-port", "occupant network '%s' has no port '%s'", rq_network_name(occ),
+                              occ_port);
+        const char *cands[16];
+        char list[400];
+        size_t nc = 0, len = 0;
+        list[0] = '\0';
+        for (size_t q = 0; q < rq_network_port_count(occ) && nc < 16; q++) {
+            cands[nc++] = rq_network_port_label(occ, q);
+            if (len < sizeof list)
+                len += (size_t)snprintf(list + len, sizeof list - len, "%s'%s'", nc > 1 ? ", " : "", cands[nc - 1]);
+        }
+        if (rq_suggest(occ_port, cands, nc)) rq_diag_suggest(s, d, occ_port, cands, nc);
+        else if (nc) rq_diag_note(s, d, "its port%s: %s", nc > 1 ? "s" : "", list);
+        goto done;
+    }
     for (size_t k = 0; k < no; k++) {
         long p = -1;
         for (size_t q = 0; q < rq_network_port_count(occ); q++)
             if (rq_network_port_dof(occ, q) == k) p = (long)q;
         if (p >= 0) {
             if (strcmp(rq_network_port_node(occ, (size_t)p), occ_port) != 0) {
-                rq_error(s, span, "occupant-port", "occupant network '%s' has port '%s' besides '%s'",
+                rq_error(s, span, "occupant-port",
+                         "occupant network '%s' has a second port '%s': an occupant touches the seat at its one "
+                         "port ('%s')",
                          rq_network_name(occ), rq_network_port_label(occ, (size_t)p), occ_port);
                 goto done;
             }
@@ -58,10 +77,6 @@ rq_status rq_net_seat(rq_session *s, const rq_network *seat, const char *floor_n
         } else {
             map[k] = n++;
         }
-    }
-    if (occ && rq_network_find_port(occ, occ_port) < 0) {
-        rq_error(s, span, "occupant-port", "occupant network '%s' has no port '%s'", rq_network_name(occ), occ_port);
-        goto done;
     }
     M = rq_calloc(n * n + 1, sizeof *M);
     C = rq_calloc(n * n + 1, sizeof *C);
@@ -116,8 +131,20 @@ rq_status rq_net_seat(rq_session *s, const rq_network *seat, const char *floor_n
     size_t nout = 0;
     long rd = rq_network_find_dof(seat, rate_node, "z");
     if (rd < 0) {
-        rq_error(s, span, "rating-node", "seat network '%s' has no node '%s' moving in z to rate", rq_network_name(seat),
-                 rate_node);
+        rq_diag *d = rq_error(s, rate_span, "rating-node", "seat network '%s' has no node '%s' moving in z to rate",
+                              rq_network_name(seat), rate_node);
+        const char *cands[64];
+        char list[400];
+        size_t nc = 0, len = 0;
+        list[0] = '\0';
+        for (size_t j = 0; j < ns && nc < 64; j++)
+            if (!strcmp(rq_network_dof_comp(seat, j), "z")) {
+                cands[nc++] = rq_network_dof_node(seat, j);
+                if (len < sizeof list)
+                    len += (size_t)snprintf(list + len, sizeof list - len, "%s'%s'", nc > 1 ? ", " : "", cands[nc - 1]);
+            }
+        if (rq_suggest(rate_node, cands, nc)) rq_diag_suggest(s, d, rate_node, cands, nc);
+        else if (nc) rq_diag_note(s, d, "its nodes moving in z: %s", list);
         goto done;
     }
     outs[nout++] = (rq_net_outspec){"rating", RQ_Q_ACC, (size_t)rd};

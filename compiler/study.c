@@ -276,8 +276,8 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
             bad++;
             continue;
         }
-        rq_span where = sref->span;
-        if (rq_net_seat(s, seatnet, fport->text, NULL, NULL, surf ? surf->text : NULL, rate_node, where,
+        rq_span where = sref->span, rate_where = rnode ? rnode->span : surf ? surf->span : sref->span;
+        if (rq_net_seat(s, seatnet, fport->text, NULL, NULL, surf ? surf->text : NULL, rate_node, where, rate_where,
                         &seat->empty.at.net) != RQ_OK) {
             rq_network_free(seatnet);
             bad++;
@@ -291,7 +291,7 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
             } else if (compile_ref(s, oref, sm->scope, &occnet) != 0) {
                 bad++;
             } else if (rq_net_seat(s, seatnet, fport->text, occnet, oport->text, surf->text, rate_node, oport->span,
-                                   &seat->occupied.at.net) != RQ_OK) {
+                                   rate_where, &seat->occupied.at.net) != RQ_OK) {
                 bad++;
             } else {
                 seat->has_occupant = 1;
@@ -300,6 +300,7 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
         }
         rq_network_free(seatnet);
         rq_rt_seatnet *states[2] = {&seat->empty, &seat->occupied};
+        int floor_bad = 0; /* reported once, for the empty seat: the occupied one has the same floor */
         for (int k = 0; k < 2; k++) {
             rq_rt_seatnet *sn2 = states[k];
             if (!sn2->at.net) continue;
@@ -307,10 +308,14 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
             sn2->rate_out = rq_network_find_output(sn2->at.net, "rating");
             sn2->rate_order = 2;
             if (!sn2->at.name) return nomem(s);
-            if (st->plant && attach_net(s, st->plant, &sn2->at, NULL, floor->text, floor->span,
-                                        rq_sprintf(s, "seat '%s'", seat->name)) != 0)
+            if (st->plant && !floor_bad &&
+                attach_net(s, st->plant, &sn2->at, NULL, floor->text, floor->span,
+                           rq_sprintf(s, "seat '%s'", seat->name)) != 0) {
+                floor_bad = 1;
                 bad++;
+            }
         }
+        if (floor_bad) continue; /* no floor: its x and y outputs would only repeat that */
         for (int a = 0; a < 2; a++) {
             seat->floor_out[a] = -1;
             seat->rate_axis[a] = want[a];
@@ -339,17 +344,42 @@ static long conf_index(const rq_node *confs, const char *name)
     return -1;
 }
 
+/* The configurations on the compose path (the recursion of collect_devices),
+ * to name a cycle by its members: "a -> b -> a". */
+typedef struct {
+    size_t *at;     /* configuration indices, outermost first */
+    size_t depth;
+    unsigned char *reported; /* a cycle through it was reported */
+} compose_path;
+
+static void cycle_error(rq_session *s, const rq_node *confs, const compose_path *cp, size_t j, rq_span span)
+{
+    size_t from = 0;
+    while (cp->at[from] != j) from++;
+    int seen = 1;
+    for (size_t k = from; k < cp->depth; k++) seen &= cp->reported[cp->at[k]];
+    if (seen) return; /* the same cycle, entered from another of its members */
+    if (from + 1 == cp->depth) {
+        rq_error(s, span, "compose-cycle", "configuration '%s' composes itself", confs->pairs[j].key->text);
+    } else {
+        char path[512];
+        size_t n = 0;
+        path[0] = '\0';
+        for (size_t k = from; k < cp->depth && n < sizeof path; k++)
+            n += (size_t)snprintf(path + n, sizeof path - n, "%s -> ", confs->pairs[cp->at[k]].key->text);
+        rq_error(s, span, "compose-cycle", "configurations compose each other in a cycle: %s%s", path,
+                 confs->pairs[j].key->text);
+    }
+    for (size_t k = from; k < cp->depth; k++) cp->reported[cp->at[k]] = 1;
+}
+
 /* Collect the device entries of configuration ci (following compose) into
  * list; returns the count or -1. */
 static int collect_devices(rq_session *s, const rq_node *confs, size_t ci, const rq_node **list, size_t max,
-                           size_t *n, int *visiting)
+                           size_t *n, int *visiting, compose_path *cp)
 {
-    if (visiting[ci] == 1) {
-        rq_error(s, confs->pairs[ci].key->span, "compose-cycle", "configuration '%s' composes itself",
-                 confs->pairs[ci].key->text);
-        return -1;
-    }
     visiting[ci] = 1;
+    cp->at[cp->depth++] = ci;
     const rq_node *c = confs->pairs[ci].val;
     const rq_node *devs = rq_map_get(c, "devices"), *comp = rq_map_get(c, "compose");
     int rc = 0;
@@ -363,13 +393,17 @@ static int collect_devices(rq_session *s, const rq_node *confs, size_t ci, const
             for (size_t k = 0; k < confs->n && nc < 64; k++) cands[nc++] = confs->pairs[k].key->text;
             rq_diag_suggest(s, d, comp->items[i]->text, cands, nc);
             rc = -1;
+        } else if (visiting[j] == 1) {
+            cycle_error(s, confs, cp, (size_t)j, comp->items[i]->span);
+            rc = -1;
         } else {
-            rc = collect_devices(s, confs, (size_t)j, list, max, n, visiting);
+            rc = collect_devices(s, confs, (size_t)j, list, max, n, visiting, cp);
         }
     }
     for (size_t i = 0; devs && i < devs->n && rc == 0; i++)
         if (*n < max) list[(*n)++] = devs->items[i];
     visiting[ci] = 2;
+    cp->depth--;
     return rc;
 }
 
@@ -387,14 +421,17 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
     }
     const rq_node **list = rq_salloc(s, (max + 1) * sizeof *list);
     int *visiting = rq_salloc(s, (confs->n + 1) * sizeof *visiting);
-    if (!list || !visiting) return nomem(s);
+    compose_path cp = {rq_salloc(s, (confs->n + 1) * sizeof *cp.at), 0, rq_salloc(s, confs->n + 1)};
+    if (!list || !visiting || !cp.at || !cp.reported) return nomem(s);
+    memset(cp.reported, 0, confs->n + 1);
     for (size_t ci = 0; ci < confs->n; ci++) {
         rq_rt_config *c = &st->conf[ci];
         c->name = rq_strdup(confs->pairs[ci].key->text);
         if (!c->name) return nomem(s);
         size_t n = 0;
         memset(visiting, 0, confs->n * sizeof *visiting);
-        if (collect_devices(s, confs, ci, list, max, &n, visiting) != 0) {
+        cp.depth = 0;
+        if (collect_devices(s, confs, ci, list, max, &n, visiting, &cp) != 0) {
             bad++;
             continue;
         }

@@ -11,10 +11,11 @@
 /* A seat's network for one occupancy state (compose.c): the seat network
  * with only its floor ports left as ports, the occupant (NULL: empty seat)
  * merged at its port occ_port onto the seat's surface node, and an output
- * "rating" = acceleration of rate_node in z.  Errors on s at span. */
+ * "rating" = acceleration of rate_node in z.  Errors on s at span, an
+ * unknown rate_node at rate_span (where it is named). */
 rq_status rq_net_seat(rq_session *s, const rq_network *seat, const char *floor_node, const rq_network *occ,
                       const char *occ_port, const char *surface_node, const char *rate_node, rq_span span,
-                      rq_network **out);
+                      rq_span rate_span, rq_network **out);
 
 /* Load a `kind: plant` file (plant.c). */
 rq_status rq_plant_load(rq_session *s, const char *path, rq_span from, rq_plant **out);

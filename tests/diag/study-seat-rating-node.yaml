@@ -1,0 +1,7 @@
+rideq: 1
+kind: study
+plant: ../../examples/helicopter/plant.yaml
+loads: ../../examples/helicopter/loads.yaml
+seatmap: data/seats-rating-node.yaml
+configurations:
+  baseline: {}
