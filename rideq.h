@@ -451,6 +451,25 @@ RQ_API rq_status rq_network_response(const rq_network *net, double s_re, double 
  * *fail_index (may be NULL) is the frequency where Z_ii was singular. */
 RQ_API rq_status rq_network_frf(const rq_network *net, size_t drive, size_t nf, const double *freq_hz,
                          double *re, double *im, size_t ld, size_t *fail_index);
+/* How many digits the port forces of rq_network_frf keep: cond[k] is the
+ * estimated relative condition number of the forces at all ports for a
+ * unit acceleration of `drive` at freq_hz[k], with respect to rounding of
+ * each entry of M, C and K,
+ *     cond = || |Phi|^T (|s^2 M| + |s C| + |K|) |Phi_drive| ||
+ *            / max(|| Z_c e_drive ||, || |Phi|^T |s^2 M| |Phi_drive| ||)
+ * (Phi = [I; -Z_ii^-1 Z_ib] the port shapes, Z_c the condensed dynamic
+ * stiffness, infinity norms over the ports; relative to the inertia forces
+ * too, so that a force small by design, at an antiresonance, is not
+ * flagged for being small): a first-order perturbation
+ * bound of the Schur complement (Higham, "Accuracy and Stability of
+ * Numerical Algorithms", 2002, ch. 7).  cond * DBL_EPSILON estimates the
+ * relative error; above RQ_NETWORK_FRF_REL_MAX the forces are not to be
+ * trusted (a stiffness so large that its rounding outweighs the inertia
+ * forces: k = 1e15 N/m on a 36 kg mass below about 12 Hz).  Errors as
+ * rq_network_frf. */
+#define RQ_NETWORK_FRF_REL_MAX 1e-6
+RQ_API rq_status rq_network_frf_cond(const rq_network *net, size_t drive, size_t nf, const double *freq_hz,
+                                     double *cond, size_t *fail_index);
 
 /* Write A, B, C, D with input/output names: "OUT.mat" (MATLAB v5: A B C D,
  * inputs outputs states as cell arrays of strings) or "OUT.mtx" (Matrix

@@ -6,6 +6,7 @@
  * transmissibilities, port forces are apparent masses (kg).  The --json
  * shape is schemas/frf.output.schema.json.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -66,6 +67,42 @@ static const char *model_unit(const char *q)
 }
 
 /* Plant or study: unit forces at plant inputs (compiler/modelfrf.c). */
+
+/* Port forces whose estimated relative error (rq_network_frf_cond) is
+ * beyond RQ_NETWORK_FRF_REL_MAX at some frequency: said, with the
+ * frequencies, and 1 (exit 1: no numbers printed rather than wrong ones). */
+static int untrusted_forces(const char *file, const rq_network *net, size_t drive, const size_t *sel, size_t nsel,
+                            size_t nf, const double *f)
+{
+    int forces = 0;
+    for (size_t k = 0; k < nsel; k++) forces |= rq_network_output_quantity(net, sel[k]) == RQ_NET_FORCE;
+    if (!forces) return 0;
+    double *cond = malloc((nf ? nf : 1) * sizeof *cond);
+    if (!cond || rq_network_frf_cond(net, drive, nf, f, cond, NULL) != RQ_OK) {
+        free(cond);
+        fprintf(stderr, "rideq: %s: cannot estimate the condition of the port forces\n", file);
+        return 1;
+    }
+    size_t bad = 0, worst = 0;
+    double lo = 0, hi = 0;
+    for (size_t k = 0; k < nf; k++) {
+        if (!(cond[k] * DBL_EPSILON > RQ_NETWORK_FRF_REL_MAX)) continue;
+        if (!bad++) lo = hi = f[k];
+        if (f[k] < lo) lo = f[k];
+        if (f[k] > hi) hi = f[k];
+        if (cond[k] > cond[worst] || !(cond[worst] * DBL_EPSILON > RQ_NETWORK_FRF_REL_MAX)) worst = k;
+    }
+    if (bad) {
+        fprintf(stderr,
+                "rideq: %s: the port forces are ill-conditioned at %zu of %zu frequencies (%g to %g Hz): estimated "
+                "condition %.2g at %g Hz, so an estimated relative error of %.2g, more than %g\n",
+                file, bad, nf, lo, hi, cond[worst], f[worst], cond[worst] * DBL_EPSILON, RQ_NETWORK_FRF_REL_MAX);
+        fprintf(stderr, "note: a stiffness too large for the masses it moves ('rideq check %s' names it); the "
+                        "accelerations alone (--output) are not affected\n", file);
+    }
+    free(cond);
+    return bad != 0;
+}
 static int model_frf(const rq_cli_limits *lim, const char *file, const char *config, const char *drive,
                      const double *f, size_t nf, int json, int csv, const char **names, size_t nnames)
 {
@@ -331,6 +368,10 @@ int rq_cmd_frf(int argc, char **argv)
                     "network with its ports fixed)\n",
                     file, f[bad]);
         else fprintf(stderr, "rideq: %s: %s\n", file, rq_status_string(st));
+        rc = 1;
+        goto out;
+    }
+    if (untrusted_forces(file, net, (size_t)p, sel, nsel, nf, f)) {
         rc = 1;
         goto out;
     }

@@ -21,6 +21,7 @@
  * Anisotropic stiffness or damping would make the fixed-frame model
  * time-periodic and is rejected.
  */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -965,6 +966,122 @@ static void report_lower(elab *e, const rq_lower_fail *f, const size_t *orig)
     }
 }
 
+/* ---- scales that surprise (warnings) ------------------------------------------ */
+
+/*
+ * Masses and stiffnesses whose size, relative to the rest of the network,
+ * loses them in floating point (issue 19: once silent).
+ *
+ *  - A node mass at most RQ_NET_MASS_REL of the largest entry of M is
+ *    treated as massless by lowering (lower.c, split_psd): it is dropped and
+ *    the network has fewer states.  Above that but below RQ_NET_MASS_WARN it
+ *    is kept, with a mode far above every other.
+ *  - A stiffness k is rounded to about DBL_EPSILON k when assembled, and at
+ *    frequency f the port forces are differences of terms of size k whose
+ *    result is the inertia force (2 pi f)^2 m: fewer than the digits
+ *    RQ_NETWORK_FRF_REL_MAX asks for remain below
+ *        f_lo = sqrt(DBL_EPSILON k / (RQ_NETWORK_FRF_REL_MAX m)) / (2 pi)
+ *    (m the largest node mass).  When f_lo is above RQ_NET_STIFF_WARN_HZ
+ *    the element is named; `rideq frf` measures the loss per frequency
+ *    (rq_network_frf_cond) and refuses the frequencies it concerns.
+ */
+#define RQ_NET_MASS_WARN 1e-9
+#define RQ_NET_STIFF_WARN_HZ 0.1
+
+static void check_scales(elab *e)
+{
+    const size_t n = e->n;
+    double mmax = 0, node_mmax = 0;
+    const char *heavy = NULL;
+    for (size_t j = 0; j < n * n; j++)
+        if (fabs(e->M[j]) > mmax) mmax = fabs(e->M[j]);
+    for (size_t i = 0; i < e->nn; i++)
+        if (!e->nodes[i].fixed && e->nodes[i].mass > node_mmax) {
+            node_mmax = e->nodes[i].mass;
+            heavy = e->nodes[i].name;
+        }
+    for (size_t i = 0; i < e->nn && mmax > 0; i++) {
+        const nnode *nd = &e->nodes[i];
+        if (nd->fixed || nd->is_port || !(nd->mass > 0)) continue;
+        for (int c = 0; c < RQ_DOF_NCOMP; c++) {
+            long d = nd->dof[c];
+            if (d < 0 || is_rotation(c)) continue;
+            double mj = RQ_IJ(e->M, n, d, d);
+            if (!(mj <= RQ_NET_MASS_WARN * mmax)) continue;
+            int coupled = 0; /* an inerter or a beam joins it to other DOFs */
+            for (size_t k = 0; k < n; k++) coupled |= k != (size_t)d && RQ_IJ(e->M, n, d, k) != 0;
+            rq_diag *w;
+            if (mj <= RQ_NET_MASS_REL * mmax && !coupled)
+                w = rq_warning(e->s, nd->span, "mass-dropped",
+                               "node '%s': its mass %g kg is %.2g of the largest mass (%g kg%s%s%s), below the %g "
+                               "that the mass matrix resolves: it is treated as massless",
+                               nd->name, mj, mj / mmax, mmax, heavy ? " at '" : "", heavy ? heavy : "",
+                               heavy ? "'" : "", RQ_NET_MASS_REL);
+            else
+                w = rq_warning(e->s, nd->span, "mass-scale",
+                               "node '%s': its mass %g kg is %.2g of the largest mass (%g kg%s%s%s): its mode is far "
+                               "above the others and the state space is ill-conditioned",
+                               nd->name, mj, mj / mmax, mmax, heavy ? " at '" : "", heavy ? heavy : "",
+                               heavy ? "'" : "");
+            rq_diag_note(e->s, w, "leave 'mass' out for a massless node, or give it a mass on the scale of the others");
+            break;
+        }
+    }
+    if (!(node_mmax > 0)) return;
+    for (size_t k = 0; k < e->ne; k++) {
+        const nelem *el = &e->el[k];
+        if (!el->has_k || el->type == E_BEAM) continue;
+        double flo = sqrt(DBL_EPSILON * el->k / (RQ_NETWORK_FRF_REL_MAX * node_mmax)) / (2 * 3.14159265358979323846);
+        if (!(flo > RQ_NET_STIFF_WARN_HZ)) continue;
+        rq_diag *w = rq_warning(e->s, el->map->span, "stiffness-scale",
+                                "%s: k = %g N/m is so stiff for masses of %g kg (node '%s') that the port forces "
+                                "keep fewer than %.0f digits below about %.2g Hz",
+                                el->label, el->k, node_mmax, heavy, -log10(RQ_NETWORK_FRF_REL_MAX), flo);
+        rq_diag_note(e->s, w,
+                     "the rounding of k (%.2g N/m) outweighs the inertia forces there; join the two ends as one "
+                     "node if the element is meant to be rigid, or give a k on the scale of the others",
+                     DBL_EPSILON * el->k);
+    }
+}
+
+/* Massless nodes that only inerters join to the rest: nothing holds them
+ * statically, so with the ports fixed they drift (the rigid-body modes). */
+static void check_inerter_only(elab *e, const rq_network *net)
+{
+    size_t nrigid = rq_network_rigid_body_modes(net);
+    if (!nrigid) return;
+    char list[400];
+    size_t len = 0, count = 0;
+    const nnode *first = NULL;
+    list[0] = '\0';
+    for (size_t i = 0; i < e->nn; i++) {
+        const nnode *nd = &e->nodes[i];
+        if (nd->fixed || nd->is_port || nd->mass > 0 || nd->inertia[0] > 0 || nd->inertia[1] > 0 ||
+            nd->inertia[2] > 0 || !nd->used)
+            continue;
+        int inerters = 0, other = 0;
+        for (size_t k = 0; k < e->ne; k++) {
+            const nelem *el = &e->el[k];
+            if (el->a != (int)i && el->b != (int)i) continue;
+            if (el->type == E_INERTER) inerters++;
+            else other++;
+        }
+        if (!inerters || other) continue;
+        if (!first) first = nd;
+        count++;
+        if (len < sizeof list)
+            len += (size_t)snprintf(list + len, sizeof list - len, "%s'%s'", count > 1 ? ", " : "", nd->name);
+    }
+    if (!first) return;
+    rq_diag *w = rq_warning(e->s, first->span, "inerter-only",
+                            "massless node%s %s %s joined to the rest only by inerters: nothing holds %s statically, "
+                            "so with the ports fixed the network has %zu rigid-body mode%s",
+                            count > 1 ? "s" : "", list, count > 1 ? "are" : "is", count > 1 ? "them" : "it", nrigid,
+                            nrigid == 1 ? "" : "s");
+    rq_diag_note(e->s, w, "add a spring or damper that holds %s, or give %s a mass", count > 1 ? "them" : "it",
+                 count > 1 ? "them" : "it");
+}
+
 rq_network *rq_net_compile_doc(rq_session *s, const rq_doc *doc)
 {
     elab E = {0}, *e = &E;
@@ -985,6 +1102,7 @@ rq_network *rq_net_compile_doc(rq_session *s, const rq_doc *doc)
     if (nerr(e)) return NULL;
     assemble(e);
     if (nerr(e)) return NULL;
+    check_scales(e);
 
     /* keep the DOFs elements act on, and explicit port DOFs */
     kept kp = {0, rq_salloc(s, (e->n + 1) * sizeof(long))};
@@ -1042,6 +1160,7 @@ rq_network *rq_net_compile_doc(rq_session *s, const rq_doc *doc)
     rq_status st = rq_net_build(&sp, &net, &fail);
     if (st == RQ_ERR_NOMEM) s->oom = 1;
     else if (st != RQ_OK) report_lower(e, &fail, orig);
+    else check_inerter_only(e, net);
     return net;
 }
 

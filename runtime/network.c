@@ -310,6 +310,70 @@ out:
     return st;
 }
 
+/* Estimated condition of the port forces (rideq.h): the first-order change
+ * of Z_c = Z_bb - Z_bi Z_ii^-1 Z_ib under Z -> Z + dZ is Phi^T dZ Phi with
+ * Phi = [I; T], T = -Z_ii^-1 Z_ib (Psi^T dZ Phi for an unsymmetric K, which
+ * |Phi| on both sides approximates), and |dZ| <= u (|s^2 M| + |s C| + |K|)
+ * entrywise for rounding u of the entries.  The scale it is relative to is
+ * the larger of the forces and the inertia forces |Phi|^T |s^2 M| |Phi|, so
+ * that a force that is small by design (an antiresonance, an isolator)
+ * is not called ill-conditioned for being small. */
+rq_status rq_network_frf_cond(const rq_network *net, size_t drive, size_t nf, const double *freq_hz,
+                              double *cond, size_t *fail_index)
+{
+    const size_t n = net->n, nb = net->nb, ni = net->ni;
+    if (drive >= nb) return RQ_ERR_INPUT;
+    rq_cplx *Z = rq_malloc(one(nb * nb) * sizeof *Z);
+    rq_cplx *T = rq_malloc(one(ni * nb) * sizeof *T);
+    double *phi = rq_malloc(one(n) * sizeof *phi), *w = rq_malloc(one(n) * sizeof *w);
+    rq_status st = RQ_ERR_NOMEM;
+    if (!Z || !T || !phi || !w) goto out;
+    st = RQ_OK;
+    for (size_t f = 0; f < nf; f++) {
+        if (!(freq_hz[f] > 0.0) || !(freq_hz[f] <= RQ_FREQ_MAX_HZ)) {
+            st = RQ_ERR_INPUT;
+            if (fail_index) *fail_index = f;
+            goto out;
+        }
+        double om = 2.0 * RQ_PI * freq_hz[f];
+        st = zsolve(net, I * om, Z, nb, T, NULL);
+        if (st) {
+            if (fail_index) *fail_index = f;
+            goto out;
+        }
+        /* |Phi e_drive| over all DOFs, then w = (|s^2 M| + |s C| + |K|) |Phi e_drive| */
+        for (size_t j = 0; j < n; j++) phi[j] = 0.0;
+        phi[net->bidx[drive]] = 1.0;
+        for (size_t i = 0; i < ni; i++) phi[net->iidx[i]] = cabs(RQ_IJ(T, ni, i, drive));
+        double num = 0.0, den = 0.0;
+        for (int pass = 0; pass < 2; pass++) { /* |Z| |Phi e|, then the inertia part |s^2 M| |Phi e| */
+            for (size_t a = 0; a < n; a++) {
+                double v = 0.0;
+                for (size_t b = 0; b < n; b++)
+                    v += (om * om * fabs(RQ_IJ(net->M, n, a, b)) +
+                          (pass ? 0.0 : om * fabs(RQ_IJ(net->C, n, a, b)) + fabs(RQ_IJ(net->K, n, a, b)))) *
+                         phi[b];
+                w[a] = v;
+            }
+            for (size_t p = 0; p < nb; p++) {
+                double v = w[net->bidx[p]]; /* row p of |Phi|^T: e_p at the ports, |T_p| inside */
+                for (size_t i = 0; i < ni; i++) v += cabs(RQ_IJ(T, ni, i, p)) * w[net->iidx[i]];
+                if (pass == 0 && v > num) num = v;
+                if (pass == 1 && v > den) den = v;
+            }
+        }
+        for (size_t p = 0; p < nb; p++)
+            if (cabs(RQ_IJ(Z, nb, p, drive)) > den) den = cabs(RQ_IJ(Z, nb, p, drive));
+        cond[f] = den > 0.0 ? num / den : num > 0.0 ? INFINITY : 1.0;
+    }
+out:
+    rq_free(Z);
+    rq_free(T);
+    rq_free(phi);
+    rq_free(w);
+    return st;
+}
+
 /* ---- export -------------------------------------------------------------------------------- */
 
 rq_status rq_network_export(const rq_network *net, const char *path)
