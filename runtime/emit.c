@@ -463,8 +463,9 @@ void rq_results_print_table(const rq_results *r, FILE *out)
                     pn->zeta, 100 * pn->dist, st->h[pn->near].f_hz);
     }
     for (size_t c = 0; c < st->nconf; c++) {
-        fprintf(out, "\n%s%s  (PI %.6g m/s^2, cond %.3g)\n", st->conf[c].name, c == st->baseline ? " [baseline]" : "",
-                r->pi[c], r->conf[c].rcond_min > 0 ? 1 / r->conf[c].rcond_min : INFINITY);
+        /* rcond_min: the one conditioning measure of the table, results.json and the report */
+        fprintf(out, "\n%s%s  (PI %.6g m/s^2, rcond_min %.3g at %.4g Hz)\n", st->conf[c].name,
+                c == st->baseline ? " [baseline]" : "", r->pi[c], r->conf[c].rcond_min, r->conf[c].rcond_f_hz);
         fprintf(out, "  %-8s %-3s %9s %9s %9s %9s %9s %8s  %s\n", "seat", "occ", "a_w,x", "a_w,y", "a_w,z", "a_v",
                 "VDV", "VDV_rel", "comfort (ISO 2631-1 C.2.3)");
         for (size_t s = 0; s < st->nseats; s++) {

@@ -3,8 +3,10 @@
  * figures; see plot.h.
  *
  * Tick steps follow the 1-2-5 sequence (Heckbert, "Nice numbers for graph
- * labels", Graphics Gems 1990); log axes are labelled per decade in
- * engineering notation so that a reader sees "10m" rather than "1e-02".
+ * labels", Graphics Gems 1990); log axes are labelled per decade with
+ * numbers in the axis unit: plain decimals from 0.001 to 99 900, powers of
+ * ten ("10⁻⁵", "2×10⁶") beyond; never SI prefixes, which on an axis in
+ * m/s² read as units ("10m").
  */
 #include "plot.h"
 
@@ -79,29 +81,49 @@ void rq_plot_nice_range(double lo, double hi, int log, double *a, double *b)
     if (*a == 0) *a = 0; /* no -0 */
 }
 
-void rq_plot_eng(double v, char *buf, size_t n)
+static void plot_number(double v, int power, char *buf, size_t n);
+
+void rq_plot_decimal(double v, char *buf, size_t n) { plot_number(v, 0, buf, n); }
+
+/* power != 0: always m×10^e (a log axis whose other labels need it). */
+static void plot_number(double v, int power, char *buf, size_t n)
 {
-    static const char *const prefix[] = {"y", "z", "a", "f", "p", "n", "\xC2\xB5", "m", "",
-                                         "k", "M", "G", "T", "P", "E", "Z", "Y"};
+    static const char *const sup[10] = {"\xE2\x81\xB0", "\xC2\xB9", "\xC2\xB2", "\xC2\xB3", "\xE2\x81\xB4",
+                                        "\xE2\x81\xB5", "\xE2\x81\xB6", "\xE2\x81\xB7", "\xE2\x81\xB8", "\xE2\x81\xB9"};
     if (v == 0 || !isfinite(v)) {
         snprintf(buf, n, "%s", v == 0 ? "0" : "?");
         return;
     }
     double a = fabs(v);
-    if (a < 1e-24 || a >= 1e27) {
-        snprintf(buf, n, "%.3g", v);
+    int e = (int)floor(log10(a) + 1e-12);
+    char t[48];
+    snprintf(t, sizeof t, "%.3g", v / pow(10, e)); /* mantissa, 3 significant digits */
+    if (fabs(atof(t)) >= 10 - 1e-9) { /* 9.999 rounds to 10 */
+        e++;
+        snprintf(t, sizeof t, "%.3g", v / pow(10, e));
+    }
+    if (!power && e >= -3 && e <= 4) { /* 0.001 ... 99900: a plain decimal */
+        int dec = e < 2 ? 2 - e : 0;
+        snprintf(t, sizeof t, "%.*f", dec, atof(t) * pow(10, e));
+        char *dot = strchr(t, '.');
+        if (dot) {
+            char *z = t + strlen(t) - 1;
+            while (z > dot && *z == '0') *z-- = '\0';
+            if (z == dot) *z = '\0';
+        }
+        snprintf(buf, n, "%s", t);
         return;
     }
-    int e3 = (int)floor(log10(a) / 3 + 1e-12) * 3;
-    double m = v / pow(10, e3);
-    /* 3 significant digits; 999.7 rounds to 1000: move to the next prefix */
-    char t[32];
-    snprintf(t, sizeof t, "%.3g", m);
-    if (fabs(atof(t)) >= 1000 - 1e-9 && e3 < 24) {
-        e3 += 3;
-        snprintf(t, sizeof t, "%.3g", v / pow(10, e3));
-    }
-    snprintf(buf, n, "%s%s", t, prefix[(e3 + 24) / 3]);
+    /* m x 10^e with the exponent in superscript digits: "10⁻⁵", "2.5×10⁶" */
+    char ex[40] = "";
+    size_t len = 0;
+    if (e < 0) len += (size_t)snprintf(ex + len, sizeof ex - len, "\xE2\x81\xBB"); /* superscript minus */
+    char digits[16];
+    snprintf(digits, sizeof digits, "%d", e < 0 ? -e : e);
+    for (const char *d = digits; *d && len < sizeof ex; d++)
+        len += (size_t)snprintf(ex + len, sizeof ex - len, "%s", sup[*d - '0']);
+    if (!strcmp(t, "1") || !strcmp(t, "-1")) snprintf(buf, n, "%s10%s", t[0] == '-' ? "-" : "", ex);
+    else snprintf(buf, n, "%s\xC3\x97" "10%s", t, ex); /* multiplication sign */
 }
 
 void rq_plot_num(double v, double step, char *buf, size_t n)
@@ -146,10 +168,15 @@ size_t rq_plot_ticks(const rq_plot_scale *s, int target, rq_plot_tick *t, size_t
             t[k].v = v;
             t[k].major = (m == 1 && (long)(d - d0) % every == 0) || (twofive && (m == 2 || m == 5));
             t[k].label[0] = '\0';
-            if (t[k].major) rq_plot_eng(v, t[k].label, sizeof t[k].label);
+            if (t[k].major) rq_plot_decimal(v, t[k].label, sizeof t[k].label);
             k++;
         }
     }
+    /* one notation per axis: when a label needs a power of ten, all have one */
+    int power = 0;
+    for (size_t i = 0; i < k; i++) power |= t[i].major && (fabs(t[i].v) < 0.9995e-3 || fabs(t[i].v) >= 99950);
+    for (size_t i = 0; i < k && power; i++)
+        if (t[i].major) plot_number(t[i].v, 1, t[i].label, sizeof t[i].label);
     return k;
 }
 

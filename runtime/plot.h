@@ -47,13 +47,16 @@ typedef struct rq_plot_tick {
 /* Ticks of a scale: linear: about `target` labelled 1-2-5 steps; log: each
  * decade labelled, 2..9 unlabelled minor ticks (labelled 2 and 5 too when
  * the range spans less than about 1.5 decades; only every k-th decade
- * labelled when it spans many).  Returns the count (at most max). */
+ * labelled when it spans many); log labels as rq_plot_decimal, all in
+ * powers of ten when one needs it ("10⁻⁴ 10⁻³ 10⁻²", not "10⁻⁴ 0.001
+ * 0.01").  Returns the count (at most max). */
 size_t rq_plot_ticks(const rq_plot_scale *s, int target, rq_plot_tick *t, size_t max);
 
-/* Engineering notation with SI prefixes, 3 significant digits at most:
- * 0.0001 -> "100µ", 0.0025 -> "2.5m", 1 -> "1", 1500 -> "1.5k"; 0 -> "0";
- * outside 1e-24 … 1e24 -> "%.3g". */
-void rq_plot_eng(double v, char *buf, size_t n);
+/* A number in the axis unit, 3 significant digits at most: a plain decimal
+ * from 0.001 to 99 900 (0.0025 -> "0.0025", 1500 -> "1500"), a power of ten
+ * with superscript digits beyond (1e-4 -> "10⁻⁴", 2.5e6 -> "2.5×10⁶");
+ * 0 -> "0".  No SI prefixes: "10m" on an m/s² axis reads as metres. */
+void rq_plot_decimal(double v, char *buf, size_t n);
 /* Plain number for a linear axis with step `step`: enough decimals to tell
  * the ticks apart, no exponent for |v| in 1e-4 … 1e6. */
 void rq_plot_num(double v, double step, char *buf, size_t n);

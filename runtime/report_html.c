@@ -55,7 +55,7 @@ static void html_summary(rq_svg *w, const rep *R)
     rq_page_open(w, "thead", NULL);
     rq_page_open(w, "tr", NULL);
     const char *hd[] = {"configuration", "devices", "PI (m/s\xC2\xB2)", "PI / baseline", "VDV_rel min",
-                        "VDV_rel max",   "seats better / worse", "smallest rcond (at Hz)"};
+                        "VDV_rel max",   "seats better / worse", "rcond_min (at Hz)"};
     for (size_t i = 0; i < sizeof hd / sizeof *hd; i++) rq_page_text(w, "th", NULL, hd[i]);
     rq_svg_close(w);
     rq_svg_close(w);
@@ -497,7 +497,7 @@ void rq_rep_gather_warnings(rep *R)
     }
     for (size_t c = 0; c < st->nconf; c++)
         if (r->conf[c].rcond_min < 1e-10)
-            rq_rep_warn(R, "configuration %s: the coupled system is ill-conditioned at %.4g Hz (rcond %.2g)",
+            rq_rep_warn(R, "configuration %s: the coupled system is ill-conditioned at %.4g Hz (rcond_min %.2g)",
                  st->conf[c].name, r->conf[c].rcond_f_hz, r->conf[c].rcond_min);
     if (R->ov) {
         if (rq_overall_interrupted(R->ov)) rq_rep_warn(R, "the overall rating was interrupted: its figures are partial");

@@ -83,6 +83,26 @@ static double max_vdv_rel(const rep *R, long only)
     return m;
 }
 
+/* "the baseline" when the baseline configuration is called so, "the
+ * baseline (NAME)" otherwise: never "the baseline baseline". */
+static const char *baseline_name(const rq_rt_study *st, char *buf, size_t n)
+{
+    const char *name = st->conf[st->baseline].name;
+    if (!strcmp(name, "baseline")) snprintf(buf, n, "the baseline");
+    else snprintf(buf, n, "the baseline (%s)", name);
+    return buf;
+}
+
+/* A value label's anchor y moved, when its text (from ty - up to ty + down)
+ * would cross the dashed baseline at VDV_rel = 1, to just above the line:
+ * a label on the line can be read as neither. */
+static double clear_of_baseline(const rq_plot_panel *p, double ty, double up, double down)
+{
+    double yl = rq_plot_map(&p->sy, 1), gap = 2.5; /* half the 1.2 line and a margin */
+    if (ty - up < yl + gap && ty + down > yl - gap) ty = yl - gap - down;
+    return ty;
+}
+
 static void baseline_line(rq_svg *w, const rq_plot_panel *p)
 {
     double y = rq_plot_map(&p->sy, 1);
@@ -131,7 +151,8 @@ rq_status rq_rep_fig_vdv_rel(rep *R)
             if (labels) {
                 char v[24];
                 snprintf(v, sizeof v, "%.2f", sr->vdv_rel);
-                double ty = rq_plot_map(&p.sy, sr->vdv_rel) - 4;
+                /* rotated: the text runs up from ty, about 0.6 em per character */
+                double ty = clear_of_baseline(&p, rq_plot_map(&p.sy, sr->vdv_rel) - 4, 0.6 * 9 * (double)strlen(v), 0);
                 rq_svg_label(&w, x + bw / 2 + 3, ty, "start", 9, INK, -90, NULL, v);
             }
         }
@@ -145,12 +166,12 @@ rq_status rq_rep_fig_vdv_rel(rep *R)
     rq_svg_close(&w);
     seat_labels(&w, st, p.x, p.w, p.y + p.h);
     rq_svg_label(&w, p.x + p.w / 2, H - 10, "middle", 12, INK, 0, NULL, "seat (crew in bold)");
-    char cap[512];
+    char cap[512], bn[160];
     snprintf(cap, sizeof cap,
              "VDV_rel per seat for every configuration: the seat's vibration dose value (paper Eq. 11, exposure %.4g s) "
-             "over the baseline's (%s) at the same seat and occupancy (Eq. 12); below 1 is better. The paper's Fig. 6, "
+             "over %s's at the same seat and occupancy (Eq. 12); below 1 is better. The paper's Fig. 6, "
              "upper plots, all configurations together.",
-             st->rating.exposure_s, st->conf[st->baseline].name);
+             st->rating.exposure_s, baseline_name(st, bn, sizeof bn));
     return rq_rep_fig_done(R, f, &w, cap);
 }
 
@@ -224,7 +245,9 @@ static void comfort_upper(rq_svg *w, const rep *R, size_t c, double top, double 
         double x = p.x + gw * ((double)s + 0.2);
         bar(w, &p, x, 0.6 * gw, sr->vdv_rel, col, st, c, s, cf);
         snprintf(v, sizeof v, "%.2f", sr->vdv_rel);
-        rq_svg_label(w, x + 0.3 * gw, rq_plot_map(&p.sy, sr->vdv_rel) - 4, "middle", 10, INK, 0, NULL, v);
+        if (0.6 * 10 * (double)strlen(v) > gw - 2) continue; /* no room beside the next seat's: the tooltip has it */
+        double ty = clear_of_baseline(&p, rq_plot_map(&p.sy, sr->vdv_rel) - 4, 0.8 * 10, 0.25 * 10);
+        rq_svg_label(w, x + 0.3 * gw, ty, "middle", 10, INK, 0, NULL, v);
     }
     baseline_line(w, &p);
     rq_svg_close(w);
@@ -348,13 +371,13 @@ rq_status rq_rep_fig_comfort(rep *R, size_t c)
     rq_plot_panel q;
     comfort_lower(&w, R, c, top2, PW, PH2, &q);
     comfort_classes(&w, R, c, &q, room);
-    char cap[640];
+    char cap[640], bn[160];
     snprintf(cap, sizeof cap,
-             "%s against the baseline %s, as the paper's Fig. 6: upper, VDV_rel per seat (Eq. 12; below 1 is better); "
+             "%s against %s, as the paper's Fig. 6: upper, VDV_rel per seat (Eq. 12; below 1 is better); "
              "lower, a_v per seat before (open) and after (filled) on a log scale, with the ISO 2631-1 C.2.3 comfort "
              "classes beside it (the ranges overlap, as in the standard), and the class of each seat before and "
              "after by its number (2\xE2\x80\x93" "3: a_v lies where classes 2 and 3 overlap).",
-             st->conf[c].name, st->conf[b].name);
+             st->conf[c].name, baseline_name(st, bn, sizeof bn));
     return rq_rep_fig_done(R, f, &w, cap);
 }
 

@@ -244,19 +244,24 @@ static void test_ids_and_utf8(void **state)
 
 /* ---- plot pieces -------------------------------------------------------------- */
 
-static void test_engineering_notation(void **state)
+static void test_tick_numbers(void **state)
 {
     (void)state;
+    /* numbers in the axis unit: never an SI prefix (issue 19: "100m" on m/s²) */
     static const struct {
         double v;
         const char *s;
-    } cases[] = {{1e-4, "100\xC2\xB5"}, {0.0025, "2.5m"}, {1, "1"},        {1500, "1.5k"}, {999.9, "1k"},
-                 {0.1, "100m"},        {-0.02, "-20m"}, {0, "0"},        {1e-9, "1n"},   {2e6, "2M"},
-                 {12345, "12.3k"},     {1e-30, "1e-30"}, {0.315, "315m"}};
+    } cases[] = {{1e-4, "10\xE2\x81\xBB\xE2\x81\xB4"}, {0.0025, "0.0025"}, {1, "1"}, {1500, "1500"}, {999.9, "1000"},
+                 {0.1, "0.1"}, {-0.02, "-0.02"}, {0, "0"}, {1e-9, "10\xE2\x81\xBB\xE2\x81\xB9"},
+                 {2e6, "2\xC3\x97" "10\xE2\x81\xB6"}, {12345, "12300"}, {1e-30, "10\xE2\x81\xBB\xC2\xB3\xE2\x81\xB0"},
+                 {0.315, "0.315"}, {0.001, "0.001"}, {99900, "99900"}, {1e5, "10\xE2\x81\xB5"},
+                 {-2.5e-7, "-2.5\xC3\x97" "10\xE2\x81\xBB\xE2\x81\xB7"}, {9.9999e-4, "0.001"}, {1e12, "10\xC2\xB9\xC2\xB2"}};
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
         char b[24];
-        rq_plot_eng(cases[i].v, b, sizeof b);
-        assert_string_equal(b, cases[i].s);
+        rq_plot_decimal(cases[i].v, b, sizeof b);
+        if (strcmp(b, cases[i].s) != 0) fail_msg("%g: got '%s', want '%s'", cases[i].v, b, cases[i].s);
+        for (const char *c = b; *c; c++) /* nothing but digits, sign, point, 10^ */
+            assert_true(strchr("0123456789.-", *c) || (unsigned char)*c >= 0x80);
     }
     char b[24];
     rq_plot_num(0.4, 0.2, b, sizeof b);
@@ -292,6 +297,19 @@ static void test_ranges_and_ticks(void **state)
     assert_string_equal(t[18].label, "100");
     assert_true(fabs(rq_plot_map(&s, 10) - 100) < 1e-12);
 
+    /* a log axis from 1e-5 to 0.01: every label a power of ten (not "10⁻⁴ 0.001") */
+    rq_plot_scale lg = {1e-5, 1e-2, 0, 200, 1};
+    n = rq_plot_ticks(&lg, 5, t, RQ_PLOT_MAX_TICKS);
+    static const char *const want[4] = {"10\xE2\x81\xBB\xE2\x81\xB5", "10\xE2\x81\xBB\xE2\x81\xB4",
+                                        "10\xE2\x81\xBB\xC2\xB3", "10\xE2\x81\xBB\xC2\xB2"};
+    size_t nm = 0;
+    for (size_t i = 0; i < n; i++)
+        if (t[i].major) {
+            assert_true(nm < 4);
+            assert_string_equal(t[i].label, want[nm]);
+            nm++;
+        }
+    assert_int_equal(nm, 4);
     rq_plot_scale l = {0, 1, 300, 100, 0};
     n = rq_plot_ticks(&l, 5, t, RQ_PLOT_MAX_TICKS);
     assert_int_equal(n, 6);
@@ -588,7 +606,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest writer[] = {
         cmocka_unit_test(test_escaping),          cmocka_unit_test(test_nesting_and_numbers),
         cmocka_unit_test(test_errors_are_sticky), cmocka_unit_test(test_html_mode),
-        cmocka_unit_test(test_ids_and_utf8),      cmocka_unit_test(test_engineering_notation),
+        cmocka_unit_test(test_ids_and_utf8),      cmocka_unit_test(test_tick_numbers),
         cmocka_unit_test(test_ranges_and_ticks),  cmocka_unit_test(test_colours),
         cmocka_unit_test(test_chart_wellformed),  cmocka_unit_test(test_file_part),
     };
