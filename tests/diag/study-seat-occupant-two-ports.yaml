@@ -1,0 +1,7 @@
+rideq: 1
+kind: study
+plant: ../../examples/helicopter/plant.yaml
+loads: ../../examples/helicopter/loads.yaml
+seatmap: data/seats-occupant-two-ports.yaml
+configurations:
+  baseline: {}
