@@ -23,8 +23,9 @@ static int try_digits(char *b, size_t n, int p, double v)
  * symmetric interval "p digits read back" implies "p + 1 digits read back"
  * (the correctly rounded (p+1)-digit decimal is no farther from v than the
  * p-digit one, and on either side the same distance is enough), so the
- * fewest digits are found by bisection over 1..17; at a power of two every
- * p is tried in turn.  17 digits always read back (IEEE 754, 5.12.2).
+ * fewest digits are found by bisection over 1..17, starting at 15 (most
+ * computed numbers need 16 or 17); at a power of two every p is tried in
+ * turn.  17 digits always read back (IEEE 754, 5.12.2).
  * Written as "%.*g" with those p digits (exponent form below 1e-4),
  * except that up to 1e21 an integer part is written out with its zeros
  * ("100", not "1e+02").
@@ -36,7 +37,7 @@ static int try_digits(char *b, size_t n, int p, double v)
  */
 int rq_num_format(char buf[RQ_NUM_BUFSIZE], double v)
 {
-    char b[64];
+    char b[64], g[64]; /* a trial, and the shortest "%.*g" that read back */
     if (!isfinite(v)) {
         const char *t = isnan(v) ? "nan" : v < 0 ? "-inf" : "inf";
         strcpy(buf, t);
@@ -44,36 +45,48 @@ int rq_num_format(char buf[RQ_NUM_BUFSIZE], double v)
     }
     int e;
     int pow2 = v == 0 || fabs(frexp(v, &e)) == 0.5;
-    int p = 17;
     if (pow2) {
-        for (p = 1; p < 17; p++)
-            if (try_digits(b, sizeof b, p, v)) break;
+        int p = 1;
+        while (p < 17 && !try_digits(g, sizeof g, p, v)) p++;
+        if (p == 17) snprintf(g, sizeof g, "%.17g", v);
     } else {
+        /* most computed numbers need 16 or 17 digits: 15 first */
         int lo = 1, hi = 17; /* hi reads back; every p < lo does not */
+        if (try_digits(b, sizeof b, 15, v)) {
+            hi = 15;
+            memcpy(g, b, sizeof b);
+        } else {
+            lo = 16;
+        }
         while (lo < hi) {
             int mid = (lo + hi) / 2;
-            if (try_digits(b, sizeof b, mid, v)) hi = mid;
-            else lo = mid + 1;
+            if (try_digits(b, sizeof b, mid, v)) {
+                hi = mid;
+                memcpy(g, b, sizeof b);
+            } else {
+                lo = mid + 1;
+            }
         }
-        p = hi;
+        if (hi == 17) snprintf(g, sizeof g, "%.17g", v);
     }
-    /* "%.1g" writes 100 as "1e+02": below 1e21 the p digits are written
-     * out with their zeros, as ECMAScript's Number::toString does (the same
+    /* "%.1g" writes 100 as "1e+02": below 1e21 the digits are written out
+     * with their zeros, as ECMAScript's Number::toString does (the same
      * decimal, so it reads back the same). */
-    snprintf(b, sizeof b, "%.*e", p - 1, v);
-    const char *ex = strchr(b, 'e');
-    int x = ex ? atoi(ex + 1) : 0;
-    if (x >= p && x < 21) {
-        int n = 0;
-        for (const char *c = b; c < ex; c++)
-            if (*c == '-' || (*c >= '0' && *c <= '9')) buf[n++] = *c;
-        for (int z = p; z <= x; z++) buf[n++] = '0';
+    const char *ex = strchr(g, 'e');
+    int x = ex ? atoi(ex + 1) : 0, n = 0;
+    if (ex && x >= 0 && x < 21) {
+        int nd = 0;
+        for (const char *c = g; c < ex; c++)
+            if (*c == '-' || (*c >= '0' && *c <= '9')) {
+                buf[n++] = *c;
+                nd += *c != '-';
+            }
+        for (int z = nd; z <= x; z++) buf[n++] = '0';
         buf[n] = '\0';
         return n;
     }
-    snprintf(b, sizeof b, "%.*g", p, v);
-    int n = 0, dot = 0;
-    for (const char *c = b; *c && n < RQ_NUM_BUFSIZE - 1; c++) {
+    int dot = 0;
+    for (const char *c = g; *c && n < RQ_NUM_BUFSIZE - 1; c++) {
         if ((*c >= '0' && *c <= '9') || *c == '-' || *c == '+' || *c == 'e') {
             buf[n++] = *c;
             dot = 0;
