@@ -1,8 +1,8 @@
 /*
  * plot.h — chart pieces drawn with the SVG writer (not installed).
  *
- * Scales (linear or logarithmic), tick placement and labels (engineering
- * notation with SI prefixes on log axes: 100µ, 1m, 10m, 1, 1k), panels with
+ * Scales (linear or logarithmic), tick placement and labels (numbers in
+ * the axis unit: 0.001, 0.1, 1, 10, or powers of ten: 10⁻⁵), panels with
  * framed axes, grid, tick labels and axis titles, clipped data lines,
  * legends, and colour-blind-safe colours: the Okabe–Ito qualitative palette
  * (Okabe & Ito 2008, "Color Universal Design") for series, always paired
