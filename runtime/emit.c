@@ -251,7 +251,6 @@ static int write_json(const rq_results *r, FILE *out)
 
 void rq_results_print_json(const rq_results *r, FILE *out) { write_json(r, out); }
 
-static void csv_num(FILE *f, double v) { fprintf(f, ",%.17g", v == 0 ? 0.0 : v); }
 
 static void write_csv(const rq_results *r, FILE *f)
 {
@@ -262,14 +261,14 @@ static void write_csv(const rq_results *r, FILE *f)
             const rq_seat_result *sr = &r->conf[c].seat[s];
             fprintf(f, "%s,%s,%s,%d", st->conf[c].name, st->seat[s].name, st->seat[s].crew ? "crew" : "passenger",
                     sr->occupied);
-            for (int a = 0; a < 3; a++) csv_num(f, sr->a_w[a]);
-            csv_num(f, sr->a_v);
+            for (int a = 0; a < 3; a++) rq_emit_csv_num(f, sr->a_w[a]);
+            rq_emit_csv_num(f, sr->a_v);
             fputs(",\"", f);
             for (int i = 0; i < sr->ncomfort; i++) fprintf(f, "%s%s", i ? "; " : "", sr->comfort[i]);
             fputc('"', f);
-            csv_num(f, sr->vdv);
-            csv_num(f, sr->vdv_rel);
-            csv_num(f, sr->crest_factor);
+            rq_emit_csv_num(f, sr->vdv);
+            rq_emit_csv_num(f, sr->vdv_rel);
+            rq_emit_csv_num(f, sr->crest_factor);
             fputc('\n', f);
         }
 }
@@ -298,12 +297,14 @@ static int write_overall_csv(const rq_results *r, FILE *f)
             rq_overall_get_row(ov, k, n, &row);
             if (!isfinite(row.pi_min) || !isfinite(row.pi_max) || !isfinite(row.pi_mean) || !isfinite(row.pi_std))
                 return -1;
-            fprintf(f, "%s,%zu,%llu,%.17g,%d", st->conf[rq_overall_config(ov, k)].name, row.n_p, row.distributions,
-                    row.total, row.exhaustive);
-            csv_num(f, row.pi_min);
-            csv_num(f, row.pi_max);
-            csv_num(f, row.pi_mean);
-            csv_num(f, row.pi_std);
+            char tot[RQ_NUM_BUFSIZE];
+            rq_num_format(tot, row.total == 0 ? 0.0 : row.total);
+            fprintf(f, "%s,%zu,%llu,%s,%d", st->conf[rq_overall_config(ov, k)].name, row.n_p, row.distributions, tot,
+                    row.exhaustive);
+            rq_emit_csv_num(f, row.pi_min);
+            rq_emit_csv_num(f, row.pi_max);
+            rq_emit_csv_num(f, row.pi_mean);
+            rq_emit_csv_num(f, row.pi_std);
             csv_seatset(f, st, row.seats_min);
             csv_seatset(f, st, row.seats_max);
             fputc('\n', f);
@@ -474,8 +475,9 @@ void rq_results_print_table(const rq_results *r, FILE *out)
                     pn->zeta, 100 * pn->dist, st->h[pn->near].f_hz);
     }
     for (size_t c = 0; c < st->nconf; c++) {
-        fprintf(out, "\n%s%s  (PI %.6g m/s^2, cond %.3g)\n", st->conf[c].name, c == st->baseline ? " [baseline]" : "",
-                r->pi[c], r->conf[c].rcond_min > 0 ? 1 / r->conf[c].rcond_min : INFINITY);
+        /* rcond_min: the one conditioning measure of the table, results.json and the report */
+        fprintf(out, "\n%s%s  (PI %.6g m/s^2, rcond_min %.3g at %.4g Hz)\n", st->conf[c].name,
+                c == st->baseline ? " [baseline]" : "", r->pi[c], r->conf[c].rcond_min, r->conf[c].rcond_f_hz);
         fprintf(out, "  %-8s %-3s %9s %9s %9s %9s %9s %8s  %s\n", "seat", "occ", "a_w,x", "a_w,y", "a_w,z", "a_v",
                 "VDV", "VDV_rel",
                 r->conf[c].health ? "health (ISO 2631-1 Annex B)" : "comfort (ISO 2631-1 C.2.3)");

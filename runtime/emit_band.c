@@ -142,7 +142,12 @@ void rq_emit_seat_states_json(rq_jsonw *w, const rq_rt_seat *seat)
     rq_jsonw_obj_end(w);
 }
 
-static void csv_num(FILE *f, double v) { fprintf(f, ",%.17g", v == 0 ? 0.0 : v); }
+void rq_emit_csv_num(FILE *f, double v)
+{
+    char b[RQ_NUM_BUFSIZE];
+    rq_num_format(b, v == 0 ? 0.0 : v);
+    fprintf(f, ",%s", b);
+}
 
 void rq_write_band_csv(const rq_results *r, FILE *f)
 {
@@ -157,11 +162,11 @@ void rq_write_band_csv(const rq_results *r, FILE *f)
         const rq_conf_result *cr = &r->conf[c];
         for (size_t k = 0; k < b->n; k++) {
             fprintf(f, "%s", st->conf[c].name);
-            csv_num(f, b->speed[k]);
-            csv_num(f, b->percent[k]);
-            csv_num(f, cr->band_pi[k]);
-            for (size_t s = 0; s < ns; s++) csv_num(f, cr->band_seat[k * ns + s].a_v);
-            for (size_t s = 0; s < ns; s++) csv_num(f, cr->band_seat[k * ns + s].vdv);
+            rq_emit_csv_num(f, b->speed[k]);
+            rq_emit_csv_num(f, b->percent[k]);
+            rq_emit_csv_num(f, cr->band_pi[k]);
+            for (size_t s = 0; s < ns; s++) rq_emit_csv_num(f, cr->band_seat[k * ns + s].a_v);
+            for (size_t s = 0; s < ns; s++) rq_emit_csv_num(f, cr->band_seat[k * ns + s].vdv);
             fputc('\n', f);
         }
     }

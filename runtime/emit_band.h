@@ -25,4 +25,8 @@ void rq_print_conf_band(const rq_results *r, size_t c, FILE *out);
 /* The table's health column of a seat (purpose health). */
 void rq_health_text(const rq_results *r, size_t c, size_t s, char *buf, size_t n);
 
+/* ",v" to a CSV row: v in its shortest round-trip form (rq_num_format),
+ * -0 as 0. */
+void rq_emit_csv_num(FILE *f, double v);
+
 #endif

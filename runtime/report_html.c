@@ -55,7 +55,7 @@ static void html_summary(rq_svg *w, const rep *R)
     rq_page_open(w, "thead", NULL);
     rq_page_open(w, "tr", NULL);
     const char *hd[] = {"configuration", "devices", "PI (m/s\xC2\xB2)", "PI / baseline", "VDV_rel min",
-                        "VDV_rel max",   "seats better / worse", "smallest rcond (at Hz)"};
+                        "VDV_rel max",   "seats better / worse", "rcond_min (at Hz)"};
     for (size_t i = 0; i < sizeof hd / sizeof *hd; i++) rq_page_text(w, "th", NULL, hd[i]);
     rq_svg_close(w);
     rq_svg_close(w);
@@ -513,7 +513,7 @@ void rq_rep_gather_warnings(rep *R)
     }
     for (size_t c = 0; c < st->nconf; c++)
         if (r->conf[c].rcond_min < 1e-10)
-            rq_rep_warn(R, "configuration %s: the coupled system is ill-conditioned at %.4g Hz (rcond %.2g)",
+            rq_rep_warn(R, "configuration %s: the coupled system is ill-conditioned at %.4g Hz (rcond_min %.2g)",
                  st->conf[c].name, r->conf[c].rcond_f_hz, r->conf[c].rcond_min);
     if (R->ov) {
         if (rq_overall_interrupted(R->ov)) rq_rep_warn(R, "the overall rating was interrupted: its figures are partial");
@@ -547,9 +547,11 @@ rq_status rq_rep_build_html(rep *R, char **out)
         char ov[900];
         size_t n = 0;
         ov[0] = '\0';
-        for (size_t k = 0; k < r->noverrides && n < sizeof ov; k++)
-            n += (size_t)snprintf(ov + n, sizeof ov - n, "%s%s = %.17g", k ? ", " : "", r->override_path[k],
-                                  r->override_value[k]);
+        for (size_t k = 0; k < r->noverrides && n < sizeof ov; k++) {
+            char num[RQ_NUM_BUFSIZE];
+            rq_num_format(num, r->override_value[k]);
+            n += (size_t)snprintf(ov + n, sizeof ov - n, "%s%s = %s", k ? ", " : "", r->override_path[k], num);
+        }
         h_fmt(&w, "p", "meta", "parameters overridden for this run: %s", ov);
     }
     rq_svg_open(&w, "nav");
