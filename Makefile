@@ -7,6 +7,7 @@ LIBDIR   ?= $(PREFIX)/lib
 INCDIR   ?= $(PREFIX)/include
 DATADIR  ?= $(PREFIX)/share
 MANDIR   ?= $(DATADIR)/man
+DOCDIR   ?= $(DATADIR)/doc/rideq
 CC       ?= cc
 OPT      ?= -O2 -g
 SANITIZE ?=
@@ -159,14 +160,29 @@ leakcheck: all $(TEST_BIN)
 	@tools/deps.sh leak
 	@BUILD=$(BUILD) tests/fuzz/leakcheck.sh
 
-$(BUILD)/rideq.pc: Makefile
+# rideq.pc names the prefix it is installed for, so it is written again
+# whenever PREFIX, LIBDIR or INCDIR differ from the ones it holds (a .pc from
+# an earlier `make check` or another prefix is never installed); it is only
+# replaced when its text changes, so an unchanged prefix leaves it alone.
+DOCS     := $(sort $(wildcard docs/*.md)) README.md
+DOC_IMGS := $(sort $(wildcard docs/img/*))
+.PHONY: FORCE
+FORCE:
+$(BUILD)/rideq.pc: FORCE
 	@mkdir -p $(@D)
-	printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: rideq\nDescription: helicopter ride-quality compiler and runtime\nVersion: %s\nRequires.private: %s\nLibs: -L$${libdir} -lrideq\nLibs.private: -lm -pthread\nCflags: -I$${includedir}\n' \
-	  '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)' '$(PKGS)' > $@
+	@printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: rideq\nDescription: helicopter ride-quality compiler and runtime\nVersion: %s\nRequires.private: %s\nLibs: -L$${libdir} -lrideq\nLibs.private: -lm -pthread\nCflags: -I$${includedir}\n' \
+	  '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)' '$(PKGS)' > $@.tmp
+	@if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; echo "wrote $@ for prefix $(PREFIX)"; fi
 
-install: all $(BUILD)/rideq.pc
+# the man page names the installed documentation (DOCDIR)
+$(BUILD)/rideq.1: docs/rideq.1 FORCE
+	@mkdir -p $(@D)
+	@sed 's|@DOCDIR@|$(DOCDIR)|g; s|@DATADIR@|$(DATADIR)|g' docs/rideq.1 > $@.tmp
+	@if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
+
+install: all $(BUILD)/rideq.pc $(BUILD)/rideq.1
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCDIR) \
-	  $(DESTDIR)$(DATADIR)/rideq/schemas $(DESTDIR)$(MANDIR)/man1
+	  $(DESTDIR)$(DATADIR)/rideq/schemas $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(DOCDIR)/docs/img
 	install -m 755 $(BUILD)/rideq $(DESTDIR)$(BINDIR)/rideq
 	install -m 644 $(BUILD)/librideq.a $(DESTDIR)$(LIBDIR)/librideq.a
 	install -m 755 $(BUILD)/librideq.so $(DESTDIR)$(LIBDIR)/librideq.so.$(VERSION)
@@ -175,12 +191,15 @@ install: all $(BUILD)/rideq.pc
 	install -m 644 rideq.h $(DESTDIR)$(INCDIR)/rideq.h
 	install -m 644 $(BUILD)/rideq.pc $(DESTDIR)$(LIBDIR)/pkgconfig/rideq.pc
 	install -m 644 $(SCHEMAS) $(DESTDIR)$(DATADIR)/rideq/schemas/
-	install -m 644 docs/rideq.1 $(DESTDIR)$(MANDIR)/man1/rideq.1
+	install -m 644 $(BUILD)/rideq.1 $(DESTDIR)$(MANDIR)/man1/rideq.1
+	install -m 644 README.md $(DESTDIR)$(DOCDIR)/README.md
+	install -m 644 $(filter docs/%,$(DOCS)) $(DESTDIR)$(DOCDIR)/docs/
+	$(if $(DOC_IMGS),install -m 644 $(DOC_IMGS) $(DESTDIR)$(DOCDIR)/docs/img/)
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/rideq $(DESTDIR)$(LIBDIR)/librideq.a $(DESTDIR)$(LIBDIR)/librideq.so* \
 	  $(DESTDIR)$(INCDIR)/rideq.h $(DESTDIR)$(LIBDIR)/pkgconfig/rideq.pc $(DESTDIR)$(MANDIR)/man1/rideq.1
-	rm -rf $(DESTDIR)$(DATADIR)/rideq
+	rm -rf $(DESTDIR)$(DATADIR)/rideq $(DESTDIR)$(DOCDIR)
 
 clean:
 	rm -rf build

@@ -245,6 +245,22 @@ RQ_API rq_status rq_session_status(const rq_session *s);
  * borrowed from s, valid until the next call on s. */
 RQ_API const char *rq_session_errmsg(const rq_session *s);
 
+/* ---- did you mean ---- */
+/* The candidate nearest to word by edit distance (Levenshtein), when it is
+ * near enough to be a likely misspelling: one edit for words of up to 4
+ * characters, two up to 8, three beyond; NULL when none is (or word is
+ * NULL).  A candidate equal to word is skipped; NULL candidates are
+ * allowed.  Returns one of cands (borrowed).  The compiler's "did you
+ * mean" notes and the command line's use the same rule. */
+RQ_API const char *rq_suggest(const char *word, const char *const *cands, size_t ncands);
+/* For a path that names no file: the entry of its directory (the current
+ * one when path has no '/') nearest to its last component by rq_suggest's
+ * rule, written into buf as the path with that component replaced
+ * ("examples/plant.yaml" for "examples/plnat.yaml").  Returns buf, or NULL
+ * when no entry is near, the directory cannot be read or buf is too small
+ * (buf then ""). */
+RQ_API const char *rq_suggest_file(const char *path, char *buf, size_t size);
+
 /* ---- diagnostics as data ---- */
 /* Severity of a diagnostic.  Errors make the call that reported them fail;
  * warnings do not. */
@@ -847,6 +863,15 @@ RQ_API void rq_frf_table_free(rq_frf_table *t);
 RQ_API const char *rq_document_kind(rq_session *s, const char *path);
 /* 1 when the file's top-level mapping has key (0 also after errors on s). */
 RQ_API int rq_document_has_key(rq_session *s, const char *path, const char *key);
+/* Describe the document at path, of any kind, for `rideq info`: a plant's
+ * form, states, inputs, outputs and ports; a network's ports, nodes,
+ * params, outputs, states and modes; a seat map's seats; a loads file's
+ * harmonics; a study's references, params, configurations with their
+ * devices, and seats.  The document is loaded, validated and compiled as a
+ * run would (errors on s, RQ_ERR_INPUT; nothing written).  Written to out
+ * as text, or with json != 0 as one JSON document of the shape
+ * schemas/info.schema.json.  RQ_ERR_NOMEM when out of memory. */
+RQ_API rq_status rq_document_info(rq_session *s, const char *path, int json, FILE *out);
 
 typedef struct rq_run_options {
     int monolithic;                 /* solve one monolithic system instead of the interface */

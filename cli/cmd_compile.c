@@ -11,23 +11,30 @@
 
 #include "cli.h"
 
-static const char usage[] = "usage: rideq compile FILE [--json] [-o OUT.json|OUT.mat|OUT.mtx] [--limit NAME=N]...";
+static const char usage[] = "usage: rideq compile FILE [--json] [-o OUT.json|OUT.mat|OUT.mtx] [--max-errors N] [--limit NAME=N]...";
 
-static void help(void)
-{
-    printf("%s\n\n"
-           "Compile a `kind: network` file: assemble M, C, K, condense massless\n"
-           "spring-only nodes, and form the state space x' = A x + B u, y = C x + D u\n"
-           "(inputs: port displacements, velocities and the accelerations needed;\n"
-           "outputs: port forces, then the declared outputs).  Prints the modes with\n"
-           "the ports held fixed: frequency |lambda|/2pi and damping -Re(lambda)/|lambda|.\n\n"
-           "  --json        print the summary and matrices as JSON\n"
-           "  -o OUT        also write the matrices: OUT.json (the --json document),\n"
-           "                OUT.mat (MATLAB: A B C D inputs outputs states),\n"
-           "                OUT.mtx (Matrix Market: OUT_A.mtx OUT_B.mtx OUT_C.mtx OUT_D.mtx)\n\n"
-           "Exit status: 0 ok, 1 numerical or write failure, 2 bad input or usage.\n\n%s",
-           usage, rq_cli_limits_help);
-}
+static const rq_cli_help help = {
+    usage,
+    "Compile a `kind: network` file: assemble M, C, K, condense massless\n"
+    "spring-only nodes, and form the state space x' = A x + B u, y = C x + D u\n"
+    "(inputs: port displacements, velocities and the accelerations needed;\n"
+    "outputs: port forces, then the declared outputs).  Prints the modes with\n"
+    "the ports held fixed: frequency |lambda|/2pi and damping -Re(lambda)/|lambda|.\n"
+    "For any other kind of file (plant, study, seat map, loads) see `rideq info`.",
+    "  --json        print the summary and matrices as JSON\n"
+    "                (schemas/compile.output.schema.json)\n"
+    "  -o, --output OUT\n"
+    "                also write the matrices: OUT.json (the --json document),\n"
+    "                OUT.mat (MATLAB: A B C D inputs outputs states),\n"
+    "                OUT.mtx (Matrix Market: OUT_A.mtx OUT_B.mtx OUT_C.mtx OUT_D.mtx)\n"
+    "  -h, --help    this text\n",
+    1,
+    "  0  success\n"
+    "  1  a numerical or write failure\n"
+    "  2  bad input or usage\n",
+    "  rideq compile examples/seats/paper-seat.yaml\n"
+    "  rideq compile examples/absorbers/den-hartog-absorber.yaml --json\n",
+};
 
 static void json_matrix(rq_jsonw *w, const char *key, const double *a, size_t rows, size_t cols,
                         size_t ld)
@@ -146,27 +153,23 @@ int rq_cmd_compile(int argc, char **argv)
 {
     const char *file = NULL, *outpath = NULL;
     int json = 0;
+    static const rq_cli_opt opts[] = {RQ_CLI_OPT_HELP, {"json", RQ_CLI_K_JSON, RQ_CLI_NOARG},
+                                      {"output", 'o', RQ_CLI_ARG}, RQ_CLI_OPT_LIMITS, {0}};
     rq_cli_limits lim;
     rq_cli_limits_init(&lim);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int used = rq_cli_limits_option(&lim, argc, argv, &i, usage);
-        if (used < 0) return 2;
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, opts, usage);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        int used = rq_cli_limits_option(&lim, key, p.arg, usage);
+        if (used < 0 || key == RQ_CLI_ERROR) return 2;
         if (used) continue;
-        if (rq_cli_is_help(a)) {
-            help();
-            return 0;
-        } else if (strcmp(a, "--json") == 0) {
-            json = 1;
-        } else if (strcmp(a, "-o") == 0) {
-            outpath = rq_cli_optval(argc, argv, &i, "-o", usage);
-            if (!outpath) return 2;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            return rq_cli_usage_error(usage, "unknown option '%s'", a);
-        } else if (file) {
-            return rq_cli_usage_error(usage, "compile takes one FILE");
-        } else {
-            file = a;
+        switch (key) {
+        case 'h': rq_cli_print_help(&help); return 0;
+        case RQ_CLI_K_JSON: json = 1; break;
+        case 'o': outpath = p.arg; break;
+        default:
+            if (file) return rq_cli_usage_error(usage, "compile takes one FILE");
+            file = p.arg;
         }
     }
     if (!file) return rq_cli_usage_error(usage, "compile needs a FILE");
@@ -180,6 +183,13 @@ int rq_cmd_compile(int argc, char **argv)
     }
     rq_cli_limits_apply(&lim, s);
     rq_network *net = NULL;
+    const char *kind = rq_document_kind(s, file);
+    if (kind && strcmp(kind, "network") != 0) {
+        fprintf(stderr, "rideq compile: %s is a %s, not a network; 'rideq info %s' describes it%s\n", file, kind,
+                file, !strcmp(kind, "plant") ? ", 'rideq export' writes its state space" : "");
+        rq_session_free(s);
+        return 2;
+    }
     rq_status st = rq_network_compile_file(s, file, &net);
     int status = rq_cli_finish(s);
     if (st == RQ_OK && outpath && check_outputs(s, outpath) != 0) {

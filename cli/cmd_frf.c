@@ -14,30 +14,62 @@
 #include "cli.h"
 
 static const char usage[] =
-    "usage: rideq frf FILE --drive PORT|INPUT[,...] [--output NAME]... [--config NAME] "
-    "(--freq F1,F2,... | --from A --to B --points N [--log]) [--json | --csv] [--limit NAME=N]...";
+    "usage: rideq frf FILE --drive PORT|INPUT[,...] [--output NAME]... [--config NAME] [--set PATH=VALUE]...\n"
+    "                 (--freq F1,F2,... | --from A --to B --points N [--log]) [--json | --csv]\n"
+    "                 [--max-errors N] [--limit NAME=N]...";
 
-static void help(void)
+static const rq_cli_help help = {
+    usage,
+    "Drive PORT of a network with a unit acceleration (the other ports held\n"
+    "fixed) and report each output at each frequency (Hz, > 0): accelerations\n"
+    "per unit drive acceleration (transmissibility), velocities in s,\n"
+    "displacements in s^2, port forces in kg (PORT.force = apparent mass).\n"
+    "Default outputs: all (port forces first, then the declared ones).\n\n"
+    "For a plant (kind: plant): a unit force at each INPUT (comma-separated,\n"
+    "or 'all'), every output in its quantity per newton.  For a study: the\n"
+    "acceleration at every seat's rating point (SEAT.x, SEAT.y, SEAT.z) per\n"
+    "newton at INPUT, with the devices of --config (default: the baseline)\n"
+    "and every seat occupied, coupled as in `rideq run`.  `rideq info FILE`\n"
+    "lists the ports, inputs, outputs and configurations.",
+    "  --drive PORT       port label: a node name (1-D) or node.dof (3-D); for\n"
+    "                     a plant or study, plant inputs (comma-separated or all)\n"
+    "  --output NAME      an output to report (repeatable)\n"
+    "  --config NAME      the study configuration (default: its baseline)\n"
+    "  --set PATH=VALUE   override a study parameter, as `rideq run --set`\n"
+    "  --freq LIST        comma-separated frequencies\n"
+    "  --from A --to B --points N [--log]   a linear or logarithmic grid\n"
+    "  --json | --csv     machine-readable output (default: a table of\n"
+    "                     magnitude and phase; --json:\n"
+    "                     schemas/frf.output.schema.json)\n"
+    "  -h, --help         this text\n",
+    1,
+    "  0  success\n"
+    "  1  a numerical failure (a frequency on an undamped mode)\n"
+    "  2  bad input or usage (an unknown port, output or configuration)\n",
+    "  rideq frf examples/seats/paper-seat-occupied.yaml --drive floor --from 0.5 --to 80 --points 50 --log\n"
+    "  rideq frf examples/helicopter/study.yaml --drive hub.z --config msa --freq 24.75\n",
+};
+
+/* The names of the network's ports or outputs, for "did you mean"; NULL
+ * when out of memory. */
+static const char **net_names(const rq_network *net, int ports, size_t *n)
 {
-    printf("%s\n\n"
-           "Drive PORT of a network with a unit acceleration (the other ports held\n"
-           "fixed) and report each output at each frequency (Hz, > 0): accelerations\n"
-           "per unit drive acceleration (transmissibility), velocities in s,\n"
-           "displacements in s^2, port forces in kg (PORT.force = apparent mass).\n"
-           "Default outputs: all (port forces first, then the declared ones).\n\n"
-           "For a plant (kind: plant): a unit force at each INPUT (comma-separated,\n"
-           "or 'all'), every output in its quantity per newton.  For a study: the\n"
-           "acceleration at every seat's rating point (SEAT.x, SEAT.y, SEAT.z) per\n"
-           "newton at INPUT, with the devices of --config (default: the baseline)\n"
-           "and every seat occupied, coupled as in `rideq run`.\n\n"
-           "  --drive PORT     port label: a node name (1-D) or node.dof (3-D)\n"
-           "  --output NAME    an output to report (repeatable)\n"
-           "  --freq LIST      comma-separated frequencies\n"
-           "  --from A --to B --points N [--log]   a linear or logarithmic grid\n"
-           "  --json | --csv   machine-readable output (default: a table of\n"
-           "                   magnitude and phase)\n\n"
-           "Exit status: 0 ok, 1 numerical failure, 2 bad input or usage.\n\n%s",
-           usage, rq_cli_limits_help);
+    *n = ports ? rq_network_port_count(net) : rq_network_output_count(net);
+    const char **v = calloc(*n + 1, sizeof *v);
+    for (size_t i = 0; v && i < *n; i++) v[i] = ports ? rq_network_port_label(net, i) : rq_network_output_name(net, i);
+    return v;
+}
+
+/* "FILE has no port 'x'" with every port and the nearest one; 2 */
+static int no_such(const rq_cli_parser *p, const rq_network *net, const char *file, int ports, const char *word)
+{
+    size_t n;
+    const char **names = net_names(net, ports, &n);
+    char what[512];
+    snprintf(what, sizeof what, "%s has no %s", file, ports ? "port" : "output");
+    rq_cli_bad_value(p, what, word, names, names ? n : 0);
+    free(names);
+    return 2;
 }
 
 static const char *unit_of(rq_net_quantity q)
@@ -51,22 +83,13 @@ static const char *unit_of(rq_net_quantity q)
     return "";
 }
 
-static void list_names(const rq_network *net, int ports)
-{
-    size_t n = ports ? rq_network_port_count(net) : rq_network_output_count(net);
-    fprintf(stderr, "rideq: %s:", ports ? "ports" : "outputs");
-    for (size_t i = 0; i < n; i++)
-        fprintf(stderr, " %s", ports ? rq_network_port_label(net, i) : rq_network_output_name(net, i));
-    fprintf(stderr, "%s\n", n ? "" : " none");
-}
-
 static const char *model_unit(const char *q)
 {
     return !strcmp(q, "displacement") ? "m/N" : !strcmp(q, "velocity") ? "m/(N s)" : "m/(N s^2)";
 }
 
 /* Plant or study: unit forces at plant inputs (compiler/modelfrf.c). */
-static int model_frf(const rq_cli_limits *lim, const char *file, const char *config, const char *drive,
+static int model_frf(const rq_cli_parser *p, const rq_cli_limits *lim, const char **sets, int nset, const char *file, const char *config, const char *drive,
                      const double *f, size_t nf, int json, int csv, const char **names, size_t nnames)
 {
     char *copy = strdup(drive), *save = NULL;
@@ -78,7 +101,15 @@ static int model_frf(const rq_cli_limits *lim, const char *file, const char *con
     if (s) rq_cli_limits_apply(lim, s);
     rq_frf_table *t = NULL;
     char err[512] = "";
-    rq_status st = s ? rq_model_frf(s, file, config, nd, drives, nf, f, &t, err, sizeof err) : RQ_ERR_NOMEM;
+    int set_bad = 0;
+    for (int k = 0; s && k < nset; k++) {
+        double v;
+        if (rq_session_set_override_arg(s, file, sets[k], &v) != RQ_OK) set_bad = 1;
+    }
+    rq_status st = !s ? RQ_ERR_NOMEM
+                   : set_bad ? RQ_ERR_INPUT
+                             : rq_model_frf(s, file, config, nd, drives, nf, f, &t, err, sizeof err);
+    if (st == RQ_OK && nset && rq_session_check_overrides(s)) st = RQ_ERR_INPUT;
     int dst = s ? rq_cli_finish(s) : 0;
     rq_session_free(s);
     int rc = 0;
@@ -105,7 +136,18 @@ static int model_frf(const rq_cli_limits *lim, const char *file, const char *con
             found = !strcmp(names[k], o);
         }
         if (!found) {
-            fprintf(stderr, "rideq: %s has no output '%s'\n", file, names[k]);
+            const char **outs = calloc(n + 1, sizeof *outs);
+            size_t no = 0;
+            for (size_t i = 0; outs && i < n; i++) {
+                const char *d, *o, *q;
+                const double *re, *im;
+                rq_frf_table_entry(t, i, &d, &o, &q, &re, &im);
+                if (!no || strcmp(outs[no - 1], o)) outs[no++] = o;
+            }
+            char what[512];
+            snprintf(what, sizeof what, "%s has no output", file);
+            rq_cli_bad_value(p, what, names[k], outs, no);
+            free(outs);
             rc = 2;
         }
     }
@@ -190,43 +232,46 @@ int rq_cmd_frf(int argc, char **argv)
         fprintf(stderr, "rideq: out of memory\n");
         return 1;
     }
+    enum { K_DRIVE = RQ_CLI_KEY, K_OUTPUT, K_FREQ, K_FROM, K_TO, K_POINTS, K_LOG, K_CONFIG, K_CSV };
+    static const rq_cli_opt opts[] = {
+        RQ_CLI_OPT_HELP, {"drive", K_DRIVE, RQ_CLI_ARG}, {"output", K_OUTPUT, RQ_CLI_ARG}, {"freq", K_FREQ, RQ_CLI_ARG},
+        {"from", K_FROM, RQ_CLI_ARG}, {"to", K_TO, RQ_CLI_ARG}, {"points", K_POINTS, RQ_CLI_ARG},
+        {"log", K_LOG, RQ_CLI_NOARG}, {"config", K_CONFIG, RQ_CLI_ARG}, {"json", RQ_CLI_K_JSON, RQ_CLI_NOARG},
+        {"csv", K_CSV, RQ_CLI_NOARG}, {"set", RQ_CLI_K_SET, RQ_CLI_ARG}, RQ_CLI_OPT_LIMITS, {0}};
+    const char **sets = calloc((size_t)argc + 1, sizeof *sets);
+    int nset = 0;
     rq_cli_limits lim;
     rq_cli_limits_init(&lim);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char **slot = NULL;
-        const char *opt = NULL;
-        int used = rq_cli_limits_option(&lim, argc, argv, &i, usage);
-        if (used < 0) goto out;
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, opts, usage);
+    if (!sets) goto out;
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        int used = rq_cli_limits_option(&lim, key, p.arg, usage);
+        if (used < 0 || key == RQ_CLI_ERROR) goto out;
         if (used) continue;
-        if (rq_cli_is_help(a)) {
-            help();
+        switch (key) {
+        case 'h':
+            rq_cli_print_help(&help);
             rc = 0;
             goto out;
+        case RQ_CLI_K_JSON: json = 1; break;
+        case K_CSV: csv = 1; break;
+        case K_LOG: logg = 1; break;
+        case K_DRIVE: drive = p.arg; break;
+        case K_FREQ: freq = p.arg; break;
+        case K_FROM: from = p.arg; break;
+        case K_TO: to = p.arg; break;
+        case K_POINTS: points = p.arg; break;
+        case K_CONFIG: config = p.arg; break;
+        case RQ_CLI_K_SET: sets[nset++] = p.arg; break;
+        case K_OUTPUT: names[nnames++] = p.arg; break;
+        default:
+            if (file) {
+                rq_cli_usage_error(usage, "frf takes one FILE");
+                goto out;
+            }
+            file = p.arg;
         }
-        if (strcmp(a, "--json") == 0) json = 1;
-        else if (strcmp(a, "--csv") == 0) csv = 1;
-        else if (strcmp(a, "--log") == 0) logg = 1;
-        else if (!strncmp(a, "--drive", 7) && (a[7] == 0 || a[7] == '=')) slot = &drive, opt = "--drive";
-        else if (!strncmp(a, "--freq", 6) && (a[6] == 0 || a[6] == '=')) slot = &freq, opt = "--freq";
-        else if (!strncmp(a, "--from", 6) && (a[6] == 0 || a[6] == '=')) slot = &from, opt = "--from";
-        else if (!strncmp(a, "--to", 4) && (a[4] == 0 || a[4] == '=')) slot = &to, opt = "--to";
-        else if (!strncmp(a, "--points", 8) && (a[8] == 0 || a[8] == '=')) slot = &points, opt = "--points";
-        else if (!strncmp(a, "--config", 8) && (a[8] == 0 || a[8] == '=')) slot = &config, opt = "--config";
-        else if (!strncmp(a, "--output", 8) && (a[8] == 0 || a[8] == '=')) {
-            const char *v = rq_cli_optval(argc, argv, &i, "--output", usage);
-            if (!v) goto out;
-            names[nnames++] = v;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            rq_cli_usage_error(usage, "unknown option '%s'", a);
-            goto out;
-        } else if (file) {
-            rq_cli_usage_error(usage, "frf takes one FILE");
-            goto out;
-        } else {
-            file = a;
-        }
-        if (slot && !(*slot = rq_cli_optval(argc, argv, &i, opt, usage))) goto out;
     }
     if (!file) {
         rq_cli_usage_error(usage, "frf needs a FILE");
@@ -272,12 +317,12 @@ int rq_cmd_frf(int argc, char **argv)
     const char *kind = rq_document_kind(s, file);
     if (kind && (!strcmp(kind, "plant") || !strcmp(kind, "study"))) {
         rq_session_free(s);
-        rc = model_frf(&lim, file, config, drive, f, nf, json, csv, names, nnames);
+        rc = model_frf(&p, &lim, sets, nset, file, config, drive, f, nf, json, csv, names, nnames);
         goto out;
     }
-    if (config) {
+    if (config || nset) {
         rq_session_free(s);
-        rq_cli_usage_error(usage, "--config applies to a study");
+        rq_cli_usage_error(usage, "%s applies to a study", config ? "--config" : "--set");
         goto out;
     }
     rq_status st = rq_network_compile_file(s, file, &net);
@@ -292,10 +337,9 @@ int rq_cmd_frf(int argc, char **argv)
         rc = dst ? dst : 2;
         goto out;
     }
-    long p = rq_network_find_port(net, drive);
-    if (p < 0) {
-        fprintf(stderr, "rideq: %s has no port '%s'\n", file, drive);
-        list_names(net, 1);
+    long port = rq_network_find_port(net, drive);
+    if (port < 0) {
+        no_such(&p, net, file, 1, drive);
         goto out;
     }
     size_t ny = rq_network_output_count(net);
@@ -313,14 +357,13 @@ int rq_cmd_frf(int argc, char **argv)
     for (size_t k = 0; k < nnames; k++) {
         long o = rq_network_find_output(net, names[k]);
         if (o < 0) {
-            fprintf(stderr, "rideq: %s has no output '%s'\n", file, names[k]);
-            list_names(net, 0);
+            no_such(&p, net, file, 0, names[k]);
             goto out;
         }
         sel[nsel++] = (size_t)o;
     }
     size_t bad = 0;
-    st = rq_network_frf(net, (size_t)p, nf, f, re, im, ny, &bad);
+    st = rq_network_frf(net, (size_t)port, nf, f, re, im, ny, &bad);
     if (st != RQ_OK) {
         if (st == RQ_ERR_NUMERIC)
             fprintf(stderr,
@@ -331,7 +374,7 @@ int rq_cmd_frf(int argc, char **argv)
         rc = 1;
         goto out;
     }
-    const char *dlabel = rq_network_port_label(net, (size_t)p);
+    const char *dlabel = rq_network_port_label(net, (size_t)port);
     if (json) {
         rq_jsonw w;
         rq_jsonw_init(&w, stdout);
@@ -397,6 +440,7 @@ int rq_cmd_frf(int argc, char **argv)
     rc = 0;
 out:
     rq_network_free(net);
+    free(sets);
     free(names);
     free(f);
     free(re);

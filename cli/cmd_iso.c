@@ -62,12 +62,12 @@ static int parse_pair(const char *text, double *lo, double *hi)
     return 0;
 }
 
-/* a is option name, or name=value */
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == '\0' || a[n] == '=');
-}
+static const char *const weightings[] = {"Wk", "Wd", "Wf", "Wc", "We", "Wj", "Wb", "Wm", "Wh", "none"};
+static const char *const postures[] = {"seated", "standing", "recumbent"};
+static const char *const locations[] = {"seat", "backrest", "feet", "head"};
+static const char *const purposes[] = {"comfort", "health", "perception", "sickness"};
+static const char *const axes[] = {"x", "y", "z", "rx", "ry", "rz"};
+#define N_(a) (sizeof a / sizeof a[0])
 
 static const char *weighting_names(void)
 {
@@ -81,40 +81,55 @@ static int cmd_weights(int argc, char **argv)
     const char *u = usage_weights;
     const char *wname = NULL, *freq = NULL, *from = NULL, *to = NULL, *points = NULL, *fs_text = NULL;
     int bl = 0, logsp = 0, digital = 0, json = 0, csv = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char **slot = NULL, *opt = NULL;
-        if (rq_cli_is_help(a)) {
-            printf("%s\n\nThe frequency weighting W (%s) at the given frequencies:\n"
-                   "the factor |H(j 2 pi f)| and the phase in degrees (continuous branch).\n"
-                   "--band-limiting gives the band-limiting part Hh Hl alone.  --digital --fs FS\n"
-                   "gives the digital filter used for time histories at that rate instead, and\n"
-                   "reports its worst deviation from the analogue weighting over the nominal band.\n"
-                   "Output: a table, --csv (frequency_hz,factor,phase_deg) or --json.\n",
-                   u, weighting_names());
-            return 0;
-        }
-        if (strcmp(a, "--band-limiting") == 0) bl = 1;
-        else if (strcmp(a, "--log") == 0) logsp = 1;
-        else if (strcmp(a, "--digital") == 0) digital = 1;
-        else if (strcmp(a, "--json") == 0) json = 1;
-        else if (strcmp(a, "--csv") == 0) csv = 1;
-        else if (is_opt(a, "--weighting")) slot = &wname, opt = "--weighting";
-        else if (is_opt(a, "--freq")) slot = &freq, opt = "--freq";
-        else if (is_opt(a, "--from")) slot = &from, opt = "--from";
-        else if (is_opt(a, "--to")) slot = &to, opt = "--to";
-        else if (is_opt(a, "--points")) slot = &points, opt = "--points";
-        else if (is_opt(a, "--fs")) slot = &fs_text, opt = "--fs";
-        else return rq_cli_usage_error(u, "unknown option '%s'", a);
-        if (slot) {
-            *slot = rq_cli_optval(argc, argv, &i, opt, u);
-            if (!*slot) return 2;
+    enum { K_BL = RQ_CLI_KEY, K_LOG, K_DIGITAL, K_CSV, K_W, K_FREQ, K_FROM, K_TO, K_POINTS, K_FS };
+    static const rq_cli_opt opts[] = {
+        RQ_CLI_OPT_HELP, {"band-limiting", K_BL, RQ_CLI_NOARG}, {"log", K_LOG, RQ_CLI_NOARG},
+        {"digital", K_DIGITAL, RQ_CLI_NOARG}, {"json", RQ_CLI_K_JSON, RQ_CLI_NOARG}, {"csv", K_CSV, RQ_CLI_NOARG},
+        {"weighting", K_W, RQ_CLI_ARG}, {"freq", K_FREQ, RQ_CLI_ARG}, {"from", K_FROM, RQ_CLI_ARG},
+        {"to", K_TO, RQ_CLI_ARG}, {"points", K_POINTS, RQ_CLI_ARG}, {"fs", K_FS, RQ_CLI_ARG}, {0}};
+    static const rq_cli_help help = {
+        usage_weights,
+        "The frequency weighting W (Wk, Wd, Wf, Wc, We, Wj, Wb, Wm, Wh or none) at the\n"
+        "given frequencies: the factor |H(j 2 pi f)| and the phase in degrees\n"
+        "(continuous branch).  --digital --fs FS gives the digital filter used for\n"
+        "time histories at that rate instead, and reports its worst deviation from\n"
+        "the analogue weighting over the nominal band.",
+        "  --weighting W      the weighting (ISO 2631-1 Table 3 and 4, ISO 2631-4 Wb)\n"
+        "  --band-limiting    the band-limiting part Hh Hl alone\n"
+        "  --freq LIST        comma-separated frequencies (Hz)\n"
+        "  --from A --to B --points N [--log]   a linear or logarithmic grid\n"
+        "  --digital --fs FS  the digital filter at sampling rate FS\n"
+        "  --json | --csv     machine-readable output (frequency_hz,factor,phase_deg;\n"
+        "                     --json: schemas/iso-weights.output.schema.json)\n"
+        "  -h, --help         this text\n",
+        0,
+        NULL,
+        "  rideq iso weights --weighting Wk --freq 1,4,8,16\n"
+        "  rideq iso weights --weighting Wd --from 0.1 --to 100 --points 31 --log --csv\n",
+    };
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, opts, u);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        switch (key) {
+        case RQ_CLI_ERROR: return 2;
+        case 'h': rq_cli_print_help(&help); return 0;
+        case K_BL: bl = 1; break;
+        case K_LOG: logsp = 1; break;
+        case K_DIGITAL: digital = 1; break;
+        case RQ_CLI_K_JSON: json = 1; break;
+        case K_CSV: csv = 1; break;
+        case K_W: wname = p.arg; break;
+        case K_FREQ: freq = p.arg; break;
+        case K_FROM: from = p.arg; break;
+        case K_TO: to = p.arg; break;
+        case K_POINTS: points = p.arg; break;
+        case K_FS: fs_text = p.arg; break;
+        default: return rq_cli_usage_error(u, "weights takes no operand, got '%s'", p.arg);
         }
     }
     if (!wname) return rq_cli_usage_error(u, "--weighting is required (%s)", weighting_names());
     rq_weighting w;
-    if (rq_iso_weighting_parse(wname, &w))
-        return rq_cli_usage_error(u, "unknown weighting '%s' (%s)", wname, weighting_names());
+    if (rq_iso_weighting_parse(wname, &w)) return rq_cli_bad_value(&p, "unknown weighting", wname, weightings, N_(weightings));
     if (json && csv) return rq_cli_usage_error(u, "--json and --csv exclude each other");
     if (freq && (from || to || points)) return rq_cli_usage_error(u, "give --freq or --from/--to/--points, not both");
     if (!freq && !(from && to && points))
@@ -452,48 +467,69 @@ static int cmd_rate(int argc, char **argv)
     const char *fs_text = NULL;
     rq_cli_limits lim;
     rq_cli_limits_init(&lim);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int used = rq_cli_limits_option(&lim, argc, argv, &i, u);
-        if (used < 0) return 2;
+    enum { K_ALLOW = RQ_CLI_KEY, K_IGNORE, K_FS, K_TIME, K_AXIS, K_W, K_POSTURE, K_LOCATION, K_PURPOSE, K_EXPOSURE,
+           K_TAU, K_SETTLE, K_B1, K_B2 };
+    static const rq_cli_opt opts[] = {
+        RQ_CLI_OPT_HELP, {"json", RQ_CLI_K_JSON, RQ_CLI_NOARG}, {"allow-low-rate", K_ALLOW, RQ_CLI_NOARG},
+        {"ignore-time", K_IGNORE, RQ_CLI_NOARG}, {"fs", K_FS, RQ_CLI_ARG}, {"time", K_TIME, RQ_CLI_ARG},
+        {"axis", K_AXIS, RQ_CLI_ARG}, {"weighting", K_W, RQ_CLI_ARG}, {"posture", K_POSTURE, RQ_CLI_ARG},
+        {"location", K_LOCATION, RQ_CLI_ARG}, {"purpose", K_PURPOSE, RQ_CLI_ARG}, {"exposure", K_EXPOSURE, RQ_CLI_ARG},
+        {"tau", K_TAU, RQ_CLI_ARG}, {"settle", K_SETTLE, RQ_CLI_ARG}, {"health-b1", K_B1, RQ_CLI_ARG},
+        {"health-b2", K_B2, RQ_CLI_ARG}, RQ_CLI_OPT_LIMITS, {0}};
+    static const rq_cli_help help = {
+        usage_rate,
+        "Rate a measured acceleration history (CSV with a header row) per ISO 2631-1:\n"
+        "per axis a_w, MTVV (linear and exponential running r.m.s.), VDV, MSDV, peak and\n"
+        "crest factor, then the point vibration total value a_v with the k-factors of the\n"
+        "posture, location and purpose, the comfort reactions (Annex C), the health\n"
+        "guidance zone (Annex B) or the motion-sickness dose (Annex D).\n"
+        "Axes default to columns named x, y, z (or ax, ay, az, ...); the rate to --fs or a\n"
+        "column named t, time or time_s.  FILE '-' reads standard input.\n"
+        "A rate at which a digital weighting is outside the ISO 8041-1 tolerance is an\n"
+        "error; --allow-low-rate rates the data anyway (with a warning on stderr).\n"
+        "With --fs and a time column, each time step must match 1/FS within 1 %;\n"
+        "--ignore-time leaves the time column out.",
+        "  --fs FS               sampling rate (Hz)\n"
+        "  --time COLUMN         the time column (s) that gives the rate\n"
+        "  --axis AXIS=COLUMN    the column of an axis (x, y, z, rx, ry, rz); repeatable\n"
+        "  --weighting COLUMN=W  the weighting of a column instead of the axis's own\n"
+        "  --posture P           seated, standing or recumbent (seated)\n"
+        "  --location L          seat, backrest, feet or head (seat)\n"
+        "  --purpose P           comfort, health, perception or sickness (comfort)\n"
+        "  --exposure T          the exposure: s, min or h (2h)\n"
+        "  --tau S               the running r.m.s. time (1 s)\n"
+        "  --settle S            ignore the first S seconds of filter output\n"
+        "  --health-b1 LO,HI     caution-zone bounds of Eq. B.1 (0.43,0.86 m/s^2 at 8 h)\n"
+        "  --health-b2 LO,HI     caution-zone bounds of Eq. B.2 (8.5,17 m/s^1.75)\n"
+        "  --allow-low-rate      rate data sampled too slowly for the weighting\n"
+        "  --ignore-time         leave the time column out\n"
+        "  --json                one JSON document (schemas/iso-rate.output.schema.json)\n"
+        "  -h, --help            this text\n",
+        1,
+        "  0  success (warnings may have been printed)\n"
+        "  1  a numerical failure\n"
+        "  2  bad input (a malformed CSV, a rate too low for the weighting) or usage\n",
+        "  rideq iso rate tests/cli/data/iso_z_sine.csv --fs 200 --purpose comfort\n",
+    };
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, opts, u);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        const char *v = p.arg;
+        int used = rq_cli_limits_option(&lim, key, v, u);
+        if (used < 0 || key == RQ_CLI_ERROR) return 2;
         if (used) continue;
-        if (rq_cli_is_help(a)) {
-            printf("%s\n\nRate a measured acceleration history (CSV with a header row) per ISO 2631-1:\n"
-                   "per axis a_w, MTVV (linear and exponential running r.m.s.), VDV, MSDV, peak and\n"
-                   "crest factor, then the point vibration total value a_v with the k-factors of the\n"
-                   "posture, location and purpose, the comfort reactions (Annex C), the health\n"
-                   "guidance zone (Annex B) or the motion-sickness dose (Annex D).\n"
-                   "Axes default to columns named x, y, z (or ax, ay, az, ...); the rate to --fs or a\n"
-                   "column named t, time or time_s.  FILE '-' reads standard input.\n"
-                   "--exposure takes s, min or h (2h); --tau is the running r.m.s. time (1 s);\n"
-                   "--settle ignores the first S seconds of filter output; --health-b1/--health-b2\n"
-                   "replace the caution-zone bounds (defaults 0.43,0.86 m/s^2 at 8 h and 8.5,17).\n"
-                   "A rate at which a digital weighting is outside the ISO 8041-1 tolerance is an\n"
-                   "error; --allow-low-rate rates the data anyway (with a warning on stderr).\n"
-                   "With --fs and a time column, each time step must match 1/FS within 1 %%;\n"
-                   "--ignore-time leaves the time column out.\n\n%s",
-                   u, rq_cli_limits_help);
-            return 0;
-        }
-        const char *v = NULL;
-#define OPT(name) ((v = rq_cli_optval(argc, argv, &i, name, u)) != NULL)
-#define NEEDVAL(name) is_opt(a, name)
-        if (strcmp(a, "--json") == 0) {
-            json = 1;
-        } else if (strcmp(a, "--allow-low-rate") == 0) {
-            req.allow_low_rate = 1;
-        } else if (strcmp(a, "--ignore-time") == 0) {
-            req.ignore_time = 1;
-        } else if (NEEDVAL("--fs")) {
-            if (!OPT("--fs")) return 2;
+        switch (key) {
+        case 'h': rq_cli_print_help(&help); return 0;
+        case RQ_CLI_K_JSON: json = 1; break;
+        case K_ALLOW: req.allow_low_rate = 1; break;
+        case K_IGNORE: req.ignore_time = 1; break;
+        case K_FS:
             fs_text = v;
             if (rq_cli_parse_double(v, &req.fs_hz) || !(req.fs_hz > 0))
                 return rq_cli_usage_error(u, "--fs needs a positive number, got '%s'", v);
-        } else if (NEEDVAL("--time")) {
-            if (!OPT("--time")) return 2;
-            req.time_column = v;
-        } else if (NEEDVAL("--axis")) {
-            if (!OPT("--axis")) return 2;
+            break;
+        case K_TIME: req.time_column = v; break;
+        case K_AXIS: {
             const char *eq = strchr(v, '=');
             char ax[8];
             rq_axis axis;
@@ -501,12 +537,12 @@ static int cmd_rate(int argc, char **argv)
                 return rq_cli_usage_error(u, "--axis needs AXIS=COLUMN (x, y, z, rx, ry, rz), got '%s'", v);
             memcpy(ax, v, (size_t)(eq - v));
             ax[eq - v] = '\0';
-            if (rq_iso_axis_parse(ax, &axis))
-                return rq_cli_usage_error(u, "unknown axis '%s' (x, y, z, rx, ry, rz)", ax);
+            if (rq_iso_axis_parse(ax, &axis)) return rq_cli_bad_value(&p, "unknown axis", ax, axes, N_(axes));
             if (req.axis_column[axis]) return rq_cli_usage_error(u, "axis %s is given twice", ax);
             req.axis_column[axis] = eq + 1;
-        } else if (NEEDVAL("--weighting")) {
-            if (!OPT("--weighting")) return 2;
+            break;
+        }
+        case K_W: {
             const char *eq = strchr(v, '=');
             if (!eq || eq == v || eq[1] == '\0')
                 return rq_cli_usage_error(u, "--weighting needs COLUMN=W, got '%s'", v);
@@ -514,7 +550,7 @@ static int cmd_rate(int argc, char **argv)
                 return rq_cli_usage_error(u, "at most %d --weighting options", RQ_ISO_MAX_CHANNELS);
             rq_weighting w;
             if (rq_iso_weighting_parse(eq + 1, &w))
-                return rq_cli_usage_error(u, "unknown weighting '%s' (%s)", eq + 1, weighting_names());
+                return rq_cli_bad_value(&p, "unknown weighting", eq + 1, weightings, N_(weightings));
             static char cols[RQ_ISO_MAX_CHANNELS][RQ_ISO_NAME_MAX];
             size_t len = (size_t)(eq - v);
             if (len >= RQ_ISO_NAME_MAX) return rq_cli_usage_error(u, "column name too long in '%s'", v);
@@ -522,46 +558,44 @@ static int cmd_rate(int argc, char **argv)
             cols[req.noverrides][len] = '\0';
             req.override_column[req.noverrides] = cols[req.noverrides];
             req.override_weighting[req.noverrides++] = w;
-        } else if (NEEDVAL("--posture")) {
-            if (!OPT("--posture")) return 2;
+            break;
+        }
+        case K_POSTURE:
             if (rq_iso_posture_parse(v, &req.posture))
-                return rq_cli_usage_error(u, "unknown posture '%s' (seated, standing, recumbent)", v);
-        } else if (NEEDVAL("--location")) {
-            if (!OPT("--location")) return 2;
+                return rq_cli_bad_value(&p, "unknown posture", v, postures, N_(postures));
+            break;
+        case K_LOCATION:
             if (rq_iso_location_parse(v, &req.location))
-                return rq_cli_usage_error(u, "unknown location '%s' (seat, backrest, feet, head)", v);
-        } else if (NEEDVAL("--purpose")) {
-            if (!OPT("--purpose")) return 2;
+                return rq_cli_bad_value(&p, "unknown location", v, locations, N_(locations));
+            break;
+        case K_PURPOSE:
             if (rq_iso_purpose_parse(v, &req.purpose))
-                return rq_cli_usage_error(u, "unknown purpose '%s' (comfort, health, perception, sickness)", v);
-        } else if (NEEDVAL("--exposure")) {
-            if (!OPT("--exposure")) return 2;
+                return rq_cli_bad_value(&p, "unknown purpose", v, purposes, N_(purposes));
+            break;
+        case K_EXPOSURE:
             if (parse_duration(v, &req.exposure_s))
                 return rq_cli_usage_error(u, "--exposure needs a positive duration such as 7200, 120min or 2h, got '%s'", v);
-        } else if (NEEDVAL("--tau")) {
-            if (!OPT("--tau")) return 2;
+            break;
+        case K_TAU:
             if (rq_cli_parse_double(v, &req.rater.tau_s) || !(req.rater.tau_s > 0) || req.rater.tau_s > 3600)
                 return rq_cli_usage_error(u, "--tau needs a positive number of seconds (at most 3600), got '%s'", v);
-        } else if (NEEDVAL("--settle")) {
-            if (!OPT("--settle")) return 2;
+            break;
+        case K_SETTLE:
             if (rq_cli_parse_double(v, &req.rater.settle_s) || req.rater.settle_s < 0)
                 return rq_cli_usage_error(u, "--settle needs a number of seconds >= 0, got '%s'", v);
-        } else if (NEEDVAL("--health-b1")) {
-            if (!OPT("--health-b1")) return 2;
+            break;
+        case K_B1:
             if (parse_pair(v, &req.health.b1_lower, &req.health.b1_upper))
                 return rq_cli_usage_error(u, "--health-b1 needs LO,HI with 0 < LO <= HI (m/s^2 at 8 h), got '%s'", v);
-        } else if (NEEDVAL("--health-b2")) {
-            if (!OPT("--health-b2")) return 2;
+            break;
+        case K_B2:
             if (parse_pair(v, &req.health.b2_lower, &req.health.b2_upper))
                 return rq_cli_usage_error(u, "--health-b2 needs LO,HI with 0 < LO <= HI (m/s^1.75), got '%s'", v);
-        } else if (a[0] == '-' && a[1] != '\0') {
-            return rq_cli_usage_error(u, "unknown option '%s'", a);
-        } else {
-            if (path) return rq_cli_usage_error(u, "rate takes one FILE, got '%s' and '%s'", path, a);
-            path = a;
+            break;
+        default:
+            if (path) return rq_cli_usage_error(u, "rate takes one FILE, got '%s' and '%s'", path, v);
+            path = v;
         }
-#undef OPT
-#undef NEEDVAL
     }
     if (!path) return rq_cli_usage_error(u, "rate needs a FILE (CSV, '-' for standard input)");
     if (fs_text && req.time_column) return rq_cli_usage_error(u, "give --fs or --time, not both");
@@ -607,15 +641,29 @@ static int cmd_rate(int argc, char **argv)
 
 int rq_cmd_iso(int argc, char **argv)
 {
+    static const char *const subs[] = {"weights", "rate"};
     if (argc < 2) return rq_cli_usage_error(usage_iso, "iso needs a subcommand: weights or rate");
     const char *sub = argv[1];
-    if (rq_cli_is_help(sub)) {
-        printf("%s\n\n  weights  ISO 2631 frequency weightings (analogue or digital)\n"
-               "  rate     rate a measured acceleration CSV per ISO 2631-1\n\n%s\n\n%s\n",
-               usage_iso, usage_weights, usage_rate);
+    if (!strcmp(sub, "--help") || !strcmp(sub, "-h") || (strlen(sub) > 2 && !strncmp("--help", sub, strlen(sub)))) {
+        static const rq_cli_help help = {
+            usage_iso,
+            "ISO 2631 frequency weightings and ratings of measured acceleration.\n\n"
+            "  weights  the weightings, analogue or digital ('rideq help iso weights')\n"
+            "  rate     rate a measured acceleration CSV per ISO 2631-1 ('rideq help iso rate')",
+            "  -h, --help   this text; 'rideq iso SUBCOMMAND --help' for each\n",
+            0,
+            NULL,
+            "  rideq iso weights --weighting Wk --freq 1,4,8,16\n"
+            "  rideq iso rate tests/cli/data/iso_z_sine.csv --fs 200\n",
+        };
+        rq_cli_print_help(&help);
         return 0;
     }
     if (strcmp(sub, "weights") == 0) return cmd_weights(argc - 1, argv + 1);
     if (strcmp(sub, "rate") == 0) return cmd_rate(argc - 1, argv + 1);
-    return rq_cli_usage_error(usage_iso, "unknown iso subcommand '%s'", sub);
+    fprintf(stderr, "rideq iso: unknown subcommand '%s'\n", sub);
+    const char *best = rq_suggest(sub, subs, 2);
+    if (best) fprintf(stderr, "rideq iso: did you mean '%s'?\n", best);
+    fprintf(stderr, "%s\n", usage_iso);
+    return 2;
 }

@@ -13,33 +13,44 @@
 
 static const char usage[] = "usage: rideq merge DIR... -o OUT [--no-report] [--quiet]";
 
+static const rq_cli_help help = {
+    usage,
+    "Merge the output directories of the shards of a sweep (`rideq sweep --shard K/N`)\n"
+    "into OUT: the sweep.csv, sweep.json (population.*), report.html and plots/ a\n"
+    "single run writes, byte for byte, and the point files.  OUT may be one of the\n"
+    "shard directories (docs/cluster.md).",
+    "  -o, --output OUT   the merged directory\n"
+    "  --no-report        no report.html and plots/\n"
+    "  -q, --quiet        no summary line\n"
+    "  -h, --help         this text\n",
+    0,
+    "  0  every point of the sweep is present and ok\n"
+    "  1  points are missing (a shard not run) or failed\n"
+    "  2  bad input (shards of different sweeps) or usage\n",
+    "  rideq merge results/shard-1 results/shard-2 -o results/all\n",
+};
+
 int rq_cmd_merge(int argc, char **argv)
 {
+    static const rq_cli_opt opts[] = {RQ_CLI_OPT_HELP, {"output", 'o', RQ_CLI_ARG}, {"quiet", 'q', RQ_CLI_NOARG},
+                                      {"no-report", RQ_CLI_KEY, RQ_CLI_NOARG}, {0}};
     const char *out = NULL;
     const char *dirs[4096];
     size_t n = 0;
     int quiet = 0, no_report = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (rq_cli_is_help(a)) {
-            printf("%s\n\nMerge the output directories of the shards of a sweep into OUT: the sweep.csv,\n"
-                   "sweep.json (population.*), report.html and plots/ a single run writes, byte for byte.\n"
-                   "OUT may be one of the shard directories.  --no-report: no report.html and plots/.\n",
-                   usage);
-            return 0;
-        }
-        if (!strcmp(a, "-o") || !strncmp(a, "-o=", 3)) {
-            if (!(out = rq_cli_optval(argc, argv, &i, "-o", usage))) return 2;
-        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
-            quiet = 1;
-        } else if (!strcmp(a, "--no-report")) {
-            no_report = 1;
-        } else if (a[0] == '-') {
-            return rq_cli_usage_error(usage, "unknown option '%s'", a);
-        } else if (n < sizeof dirs / sizeof dirs[0]) {
-            dirs[n++] = a;
-        } else {
-            return rq_cli_usage_error(usage, "more than %zu directories", sizeof dirs / sizeof dirs[0]);
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, opts, usage);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        switch (key) {
+        case RQ_CLI_ERROR: return 2;
+        case 'h': rq_cli_print_help(&help); return 0;
+        case 'o': out = p.arg; break;
+        case 'q': quiet = 1; break;
+        case RQ_CLI_KEY: no_report = 1; break;
+        default:
+            if (n == sizeof dirs / sizeof dirs[0])
+                return rq_cli_usage_error(usage, "more than %zu directories", sizeof dirs / sizeof dirs[0]);
+            dirs[n++] = p.arg;
         }
     }
     if (!n) return rq_cli_usage_error(usage, "no shard directories given");

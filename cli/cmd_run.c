@@ -21,9 +21,9 @@
 #include "rideq.h"
 
 static const char usage[] =
-    "usage: rideq run STUDY... [-o DIR] [--json] [--monolithic] [--occupied SEAT,...] [--threads N] [--no-report]\n"
+    "usage: rideq run STUDY... [-o DIR] [--json] [--monolithic] [--occupied SEAT,...] [--jobs N] [--no-report]\n"
     "                 [--set PATH=VALUE]... [--overall[=auto|exhaustive|search]] [--restarts N] [--samples N]\n"
-    "                 [--seed N]";
+    "                 [--seed N] [--max-errors N] [--limit NAME=N]...";
 
 static int parse_occupied(const rq_study *st, const char *list, unsigned char *occ)
 {
@@ -34,7 +34,13 @@ static int parse_occupied(const rq_study *st, const char *list, unsigned char *o
     for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
         long s = rq_study_find_seat(st, tok);
         if (s < 0) {
-            fprintf(stderr, "rideq: --occupied: the study has no seat '%s'\n", tok);
+            size_t n = rq_study_seat_count(st);
+            const char **names = calloc(n + 1, sizeof *names);
+            for (size_t k = 0; names && k < n; k++) names[k] = rq_study_seat_name(st, k);
+            fprintf(stderr, "rideq run: --occupied: the study has no seat '%s'\n", tok);
+            const char *best = names ? rq_suggest(tok, names, n) : NULL;
+            if (best) fprintf(stderr, "rideq run: did you mean '%s'?\n", best);
+            free(names);
             bad = 1;
             continue;
         }
@@ -151,95 +157,103 @@ int rq_cmd_run(int argc, char **argv)
     const char *sets[256];
     rq_overall_options oo;
     rq_overall_options_init(&oo);
+    enum { K_MONO = RQ_CLI_KEY, K_NOREPORT, K_OVERALL, K_OCCUPIED, K_RESTARTS, K_SAMPLES, K_SEED };
+    static const rq_cli_opt opts[] = {
+        RQ_CLI_OPT_HELP, {"output", 'o', RQ_CLI_ARG}, {"json", RQ_CLI_K_JSON, RQ_CLI_NOARG},
+        {"monolithic", K_MONO, RQ_CLI_NOARG}, {"no-report", K_NOREPORT, RQ_CLI_NOARG}, {"set", RQ_CLI_K_SET, RQ_CLI_ARG},
+        {"overall", K_OVERALL, RQ_CLI_OPTARG}, {"occupied", K_OCCUPIED, RQ_CLI_ARG}, RQ_CLI_OPT_JOBS,
+        {"restarts", K_RESTARTS, RQ_CLI_ARG}, {"samples", K_SAMPLES, RQ_CLI_ARG}, {"seed", K_SEED, RQ_CLI_ARG},
+        RQ_CLI_OPT_LIMITS, {0}};
+    static const rq_cli_help help = {
+        usage,
+        "Evaluate every configuration of STUDY: couple devices, seats and occupants\n"
+        "to the plant on the interface (paper Eq. 5), rate every seat per ISO 2631-1,\n"
+        "print the per-seat table and write DIR/results.json, DIR/seats.csv and\n"
+        "DIR/report.html with DIR/plots/ (DIR defaults to 'results' next to the\n"
+        "study file).\n\n"
+        "On a terminal the overall rating shows its progress; Ctrl-C stops it without\n"
+        "writing or replacing any result file (exit status 130).\n\n"
+        "A study with sweep: or population: runs as `rideq sweep`, one with optimize:\n"
+        "as `rideq optimize`; several STUDY files run as `rideq batch` (docs/batch.md).",
+        "  -o, --output DIR    output directory\n"
+        "  --json              print results.json on stdout instead of the table\n"
+        "  --monolithic        solve one monolithic system per harmonic (check path;\n"
+        "                      the overall rating always uses the interface)\n"
+        "  --occupied A,B,...  seat only these passengers (crew always seated); with\n"
+        "                      the seat sets of the overall rating it re-checks them\n"
+        "  -j, --jobs N        threads (0: all cores); results do not depend on it\n"
+        "                      (--threads N is the same option)\n"
+        "  --no-report         do not write DIR/report.html and DIR/plots/ (docs/report.md)\n"
+        "  --set PATH=VALUE    override a parameter for this run (repeatable), with the paths\n"
+        "                      of sweeps: study.P, loads.P, seatmap.P, plant.P, plant.network.P,\n"
+        "                      device.NAME.P (NAME may be a glob), occupant.P, seat.P,\n"
+        "                      seat.SEAT.occupant.P, seat.SEAT.seat.P, or a numeric field\n"
+        "                      (plant.damping.modal); VALUE a number or an expression over\n"
+        "                      the study's params; results.json records them (docs/batch.md)\n"
+        "  --overall[=METHOD]  also the overall rating (paper Eq. 14-16, docs/overall.md):\n"
+        "                      PI min/max, mean and spread over the seating distributions\n"
+        "                      of every passenger count, and DIR/overall.csv; METHOD auto\n"
+        "                      (exhaustive up to 30 passenger seats), exhaustive, or\n"
+        "                      search (local search with restarts: not exhaustive).  Also\n"
+        "                      on with evaluate: {overall: true} in the study\n"
+        "  --restarts N        search: local searches per passenger count and goal (16)\n"
+        "  --samples N         search: random distributions per count for mean/std (256)\n"
+        "  --seed N            search: seed of the random starts and samples\n"
+        "  -h, --help          this text\n",
+        1,
+        "  0    success\n"
+        "  1    a configuration could not be evaluated (partial results written), or a\n"
+        "       write failure\n"
+        "  2    bad input or usage\n"
+        "  130  interrupted (Ctrl-C) during the overall rating; nothing written\n",
+        "  rideq run examples/helicopter/study.yaml -o results\n"
+        "  rideq run examples/helicopter/study.yaml --set study.m_msa=20 --json\n"
+        "  rideq run examples/helicopter/study.yaml --overall --occupied CBN1R,CBN2L\n",
+    };
+    static const char *const methods[] = {"auto", "exhaustive", "search"};
     rq_cli_limits lim;
     rq_cli_limits_init(&lim);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (rq_cli_is_help(a)) {
-            printf("%s\n\nEvaluate every configuration of STUDY: couple devices, seats and occupants\n"
-                   "to the plant on the interface (paper Eq. 5), rate every seat per ISO 2631-1,\n"
-                   "print the per-seat table and write DIR/results.json and DIR/seats.csv\n"
-                   "(DIR defaults to 'results' next to the study file).\n\n"
-                   "  -o DIR              output directory\n"
-                   "  --json              print results.json on stdout instead of the table\n"
-                   "  --monolithic        solve one monolithic system per harmonic (check path;\n"
-                   "                      the overall rating always uses the interface)\n"
-                   "  --occupied A,B,...  seat only these passengers (crew always seated); with\n"
-                   "                      the seat sets of the overall rating it re-checks them\n"
-                   "  --threads N         threads (0: all cores); results do not depend on it\n"
-                   "  --no-report         do not write DIR/report.html and DIR/plots/ (docs/report.md)\n"
-                   "  --set PATH=VALUE    override a parameter for this run (repeatable), with the paths\n"
-                   "                      of sweeps: study.P, loads.P, seatmap.P, plant.P, plant.network.P,\n"
-                   "                      device.NAME.P (NAME may be a glob), occupant.P, seat.P,\n"
-                   "                      seat.SEAT.occupant.P, seat.SEAT.seat.P, or a numeric field\n"
-                   "                      (plant.damping.modal); VALUE a number or an expression over\n"
-                   "                      the study's params; results.json records them (docs/batch.md)\n"
-                   "  --overall[=METHOD]  also the overall rating (paper Eq. 14-16, docs/overall.md):\n"
-                   "                      PI min/max, mean and spread over the seating distributions\n"
-                   "                      of every passenger count, and DIR/overall.csv; METHOD auto\n"
-                   "                      (exhaustive up to 30 passenger seats), exhaustive, or\n"
-                   "                      search (local search with restarts: not exhaustive).  Also\n"
-                   "                      on with evaluate: {overall: true} in the study\n"
-                   "  --restarts N        search: local searches per passenger count and goal (16)\n"
-                   "  --samples N         search: random distributions per count for mean/std (256)\n"
-                   "  --seed N            search: seed of the random starts and samples\n\n"
-                   "On a terminal the overall rating shows its progress; Ctrl-C stops it without\n"
-                   "writing or replacing any result file (exit status 130).\n\n"
-                   "A study with sweep: or population: runs as `rideq sweep`, one with optimize:\n"
-                   "as `rideq optimize`; several STUDY files run as `rideq batch` (docs/batch.md).\n\n%s",
-                   usage, rq_cli_limits_help);
-            return 0;
-        }
-        int used = rq_cli_limits_option(&lim, argc, argv, &i, usage);
-        if (used < 0) return 2;
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, opts, usage);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        const char *v = p.arg;
+        int used = rq_cli_limits_option(&lim, key, v, usage);
+        if (used < 0 || key == RQ_CLI_ERROR) return 2;
         if (used) continue;
-        if (!strcmp(a, "-o") || !strncmp(a, "-o=", 3)) {
-            if (!(outdir = rq_cli_optval(argc, argv, &i, "-o", usage))) return 2;
-        } else if (!strcmp(a, "--json")) {
-            json = 1;
-        } else if (!strcmp(a, "--monolithic")) {
-            mono = 1;
-        } else if (!strcmp(a, "--no-report")) {
-            no_report = 1;
-        } else if (!strncmp(a, "--set", 5) && (a[5] == 0 || a[5] == '=')) {
-            const char *v = rq_cli_optval(argc, argv, &i, "--set", usage);
-            if (!v) return 2;
+        unsigned long long n;
+        switch (key) {
+        case 'h': rq_cli_print_help(&help); return 0;
+        case 'o': outdir = v; break;
+        case RQ_CLI_K_JSON: json = 1; break;
+        case K_MONO: mono = 1; break;
+        case K_NOREPORT: no_report = 1; break;
+        case RQ_CLI_K_SET:
             if (nset == (int)(sizeof sets / sizeof sets[0]))
                 return rq_cli_usage_error(usage, "more than %zu --set options", sizeof sets / sizeof sets[0]);
             sets[nset++] = v;
-        } else if (!strcmp(a, "--overall")) {
+            break;
+        case K_OVERALL:
             overall = 1;
-        } else if (!strncmp(a, "--overall=", 10)) {
-            overall = 1;
-            const char *m = a + 10;
-            if (!strcmp(m, "auto")) oo.method = RQ_OVERALL_AUTO;
-            else if (!strcmp(m, "exhaustive")) oo.method = RQ_OVERALL_EXHAUSTIVE;
-            else if (!strcmp(m, "search")) oo.method = RQ_OVERALL_SEARCH;
-            else return rq_cli_usage_error(usage, "--overall takes auto, exhaustive or search, got '%s'", m);
-        } else if (!strncmp(a, "--occupied", 10) && (a[10] == 0 || a[10] == '=')) {
-            if (!(occupied = rq_cli_optval(argc, argv, &i, "--occupied", usage))) return 2;
-        } else if (!strncmp(a, "--threads", 9) && (a[9] == 0 || a[9] == '=')) {
-            const char *v = rq_cli_optval(argc, argv, &i, "--threads", usage);
-            double d;
-            if (!v) return 2;
-            if (rq_cli_parse_double(v, &d) || d < 0 || d > 1024 || d != (int)d)
-                return rq_cli_usage_error(usage, "--threads needs a count, got '%s'", v);
-            nthreads = (int)d;
-        } else if ((!strncmp(a, "--restarts", 10) && (a[10] == 0 || a[10] == '=')) ||
-                   (!strncmp(a, "--samples", 9) && (a[9] == 0 || a[9] == '=')) ||
-                   (!strncmp(a, "--seed", 6) && (a[6] == 0 || a[6] == '='))) {
-            const char *opt = a[2] == 'r' ? "--restarts" : a[3] == 'a' ? "--samples" : "--seed";
-            const char *v = rq_cli_optval(argc, argv, &i, opt, usage);
-            unsigned long long n;
-            if (!v) return 2;
-            if (parse_count(opt, v, opt[2] == 's' && opt[3] == 'e' ? 9007199254740992.0 : 1e6, &n) != 0) return 2;
-            if (opt[2] == 'r') oo.restarts = (unsigned)(n ? n : 1);
-            else if (opt[3] == 'a') oo.samples = (unsigned)(n ? n : 1);
+            if (!v) break;
+            if (!strcmp(v, "auto")) oo.method = RQ_OVERALL_AUTO;
+            else if (!strcmp(v, "exhaustive")) oo.method = RQ_OVERALL_EXHAUSTIVE;
+            else if (!strcmp(v, "search")) oo.method = RQ_OVERALL_SEARCH;
+            else return rq_cli_bad_value(&p, "unknown --overall method", v, methods, 3);
+            break;
+        case K_OCCUPIED: occupied = v; break;
+        case 'j':
+            if ((nthreads = rq_cli_jobs(&p, v)) < 0) return 2;
+            break;
+        case K_RESTARTS:
+        case K_SAMPLES:
+        case K_SEED:
+            if (parse_count(p.spelled, v, key == K_SEED ? 9007199254740992.0 : 1e6, &n) != 0) return 2;
+            if (key == K_RESTARTS) oo.restarts = (unsigned)(n ? n : 1);
+            else if (key == K_SAMPLES) oo.samples = (unsigned)(n ? n : 1);
             else oo.seed = n;
-        } else if (a[0] == '-' && a[1]) {
-            return rq_cli_usage_error(usage, "unknown option '%s'", a);
-        } else {
-            if (!file) file = a;
+            break;
+        default:
+            if (!file) file = v;
             nfiles++;
         }
     }

@@ -15,8 +15,72 @@
 
 #include "cli.h"
 
-static const char usage[] = "usage: rideq sweep STUDY [-o DIR] [--jobs N] [--shard K/N] [--no-report] [--quiet]";
-static const char ousage[] = "usage: rideq optimize STUDY [-o DIR] [--jobs N] [--no-report] [--quiet]";
+static const char usage[] = "usage: rideq sweep STUDY [-o DIR] [--jobs N] [--shard K/N] [--no-report] [--quiet]\n"
+                            "                   [--max-errors N] [--limit NAME=N]...";
+static const char ousage[] = "usage: rideq optimize STUDY [-o DIR] [--jobs N] [--no-report] [--quiet]\n"
+                             "                      [--max-errors N] [--limit NAME=N]...";
+
+enum { K_SHARD = RQ_CLI_KEY, K_NOREPORT };
+static const rq_cli_opt sweep_opts[] = {
+    RQ_CLI_OPT_HELP, {"output", 'o', RQ_CLI_ARG}, RQ_CLI_OPT_JOBS, {"shard", K_SHARD, RQ_CLI_ARG},
+    {"no-report", K_NOREPORT, RQ_CLI_NOARG}, {"quiet", 'q', RQ_CLI_NOARG}, {"set", RQ_CLI_K_SET, RQ_CLI_ARG},
+    RQ_CLI_OPT_LIMITS, {0}};
+static const rq_cli_opt optimize_opts[] = {
+    RQ_CLI_OPT_HELP, {"output", 'o', RQ_CLI_ARG}, RQ_CLI_OPT_JOBS, {"no-report", K_NOREPORT, RQ_CLI_NOARG},
+    {"quiet", 'q', RQ_CLI_NOARG}, {"set", RQ_CLI_K_SET, RQ_CLI_ARG}, RQ_CLI_OPT_LIMITS, {0}};
+static const rq_cli_opt batch_opts[] = {
+    RQ_CLI_OPT_HELP, {"output", 'o', RQ_CLI_ARG}, RQ_CLI_OPT_JOBS, {"quiet", 'q', RQ_CLI_NOARG}, {0}};
+
+static const rq_cli_help sweep_help = {
+    usage,
+    "Evaluate the sweep: or population: of a study, one full study evaluation per point.\n"
+    "Writes DIR/sweep.csv, DIR/sweep.json (and population.csv/.json), one file per point in\n"
+    "DIR/points/ (a second run computes only the points missing), DIR/manifest.json, and\n"
+    "DIR/report.html with DIR/plots/*.svg (heat maps of a 2-D grid, lines of a 1-D sweep,\n"
+    "scatter of other points, percentiles of a population; docs/batch.md).\n"
+    "A parameter that is not swept is changed in the study (or with a sweep: list of\n"
+    "one value), not with --set, so that the manifest names every value of every point.",
+    "  -o, --output DIR  output directory (default: results/NAME beside the study)\n"
+    "  -j, --jobs N      points evaluated at once (default 0: all cores; --threads N is\n"
+    "                    the same option)\n"
+    "  --shard K/N       only the points i with i mod N = K-1 (merge with 'rideq merge')\n"
+    "  --no-report       do not write report.html and plots/\n"
+    "  -q, --quiet       no progress or summary\n"
+    "  -h, --help        this text\n",
+    1,
+    "  0  every point evaluated\n"
+    "  1  some point failed (the others are still written; messages in sweep.json)\n"
+    "  2  bad input or usage\n",
+    "  rideq sweep examples/helicopter/sweep-msa.yaml -o results/sweep --jobs 2\n"
+    "  rideq sweep examples/helicopter/sweep-msa.yaml -o results/shard-1 --shard 1/2\n",
+};
+
+static const rq_cli_help optimize_help = {
+    ousage,
+    "Minimise the optimize: objective of a study within the bounds of its variables with\n"
+    "NLopt (BOBYQA by default).  Writes DIR/optimize.json, DIR/optimize-history.csv and\n"
+    "DIR/report.html with DIR/plots/ (the objective and the variables at every evaluation).",
+    "  -o, --output DIR  output directory (default: results/NAME beside the study)\n"
+    "  -j, --jobs N      points of over: evaluated at once (default 0: all cores;\n"
+    "                    --threads N is the same option)\n"
+    "  --no-report       do not write report.html and plots/\n"
+    "  -q, --quiet       no summary\n"
+    "  -h, --help        this text\n",
+    1,
+    "  0  the optimizer stopped normally (optimize.json written)\n"
+    "  1  a numerical or write failure\n"
+    "  2  bad input or usage\n",
+    "  rideq optimize examples/helicopter/optimize-msa.yaml -o results/opt\n",
+};
+
+/* --set on a batch command: the library evaluates each point in a session of
+ * its own from the study file, so an override would not reach the points;
+ * said so plainly rather than ignored. */
+static int set_refused(const char *use, const char *what)
+{
+    return rq_cli_usage_error(use, "--set does not apply to %s: change the parameter in the study, or sweep it "
+                                   "with a list of one value (docs/batch.md)", what);
+}
 
 /* DIR default: <study dir>/results/<study file name without .yaml> */
 static char *default_dir(const char *study)
@@ -37,43 +101,27 @@ static void progress(void *ctx, size_t done, size_t total)
     if (done == total) fputc('\n', stderr);
 }
 
-static int parse_common(int argc, char **argv, int i, const char *use, const char **out, int *jobs, int *quiet,
-                        int *no_report, unsigned *k, unsigned *n, int allow_shard)
+/* The options sweep, optimize and batch share; 1 when key was one of
+ * them, 0 when not, -1 after a usage error. */
+static int common_option(const rq_cli_parser *p, int key, const char **out, int *jobs, int *quiet, int *no_report)
 {
-    const char *a = argv[i];
-    if (!strcmp(a, "-o") || !strncmp(a, "-o=", 3) || !strcmp(a, "--output") || !strncmp(a, "--output=", 9)) {
-        return (*out = rq_cli_optval(argc, argv, &i, a[1] == 'o' ? "-o" : "--output", use)) ? i : -1;
+    switch (key) {
+    case 'o': *out = p->arg; return 1;
+    case 'j': return (*jobs = rq_cli_jobs(p, p->arg)) < 0 ? -1 : 1;
+    case 'q': *quiet = 1; return 1;
+    case K_NOREPORT: *no_report = 1; return 1;
+    default: return 0;
     }
-    if (!strcmp(a, "--jobs") || !strncmp(a, "--jobs=", 7) || !strcmp(a, "-j")) {
-        const char *v = rq_cli_optval(argc, argv, &i, a[1] == 'j' ? "-j" : "--jobs", use);
-        double d;
-        if (!v) return -1;
-        if (rq_cli_parse_double(v, &d) != 0 || d < 0 || d > 64 || d != (int)d) {
-            rq_cli_usage_error(use, "--jobs needs a whole number from 0 (all cores) to 64, got '%s'", v);
-            return -1;
-        }
-        *jobs = (int)d;
-        return i;
+}
+
+static int parse_shard(const rq_cli_parser *p, unsigned *k, unsigned *n)
+{
+    char tail;
+    if (sscanf(p->arg, "%u/%u%c", k, n, &tail) != 2 || *n == 0 || *k < 1 || *k > *n) {
+        rq_cli_usage_error(p->usage, "--shard needs K/N with 1 <= K <= N, got '%s'", p->arg);
+        return -1;
     }
-    if (allow_shard && (!strcmp(a, "--shard") || !strncmp(a, "--shard=", 8))) {
-        const char *v = rq_cli_optval(argc, argv, &i, "--shard", use);
-        char tail;
-        if (!v) return -1;
-        if (sscanf(v, "%u/%u%c", k, n, &tail) != 2 || *n == 0 || *k < 1 || *k > *n) {
-            rq_cli_usage_error(use, "--shard needs K/N with 1 <= K <= N, got '%s'", v);
-            return -1;
-        }
-        return i;
-    }
-    if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
-        *quiet = 1;
-        return i;
-    }
-    if (no_report && !strcmp(a, "--no-report")) {
-        *no_report = 1;
-        return i;
-    }
-    return -2;
+    return 0;
 }
 
 /* What a sweep writes in its directory (batch/manifest.c, point.c). */
@@ -86,9 +134,10 @@ static const char *const sweep_outputs[] = {"sweep.csv", "sweep.json", "populati
  * or 2).  The output directory is out, or when NULL the default (*dflt,
  * malloc'ed; freed on failure); it is refused when it is empty, the root,
  * or holds an output named like a file the study read. */
-static rq_batch *load_batch(const char *study, const char *out, char **dflt, int *code)
+static rq_batch *load_batch(const rq_cli_limits *lim, const char *study, const char *out, char **dflt, int *code)
 {
     rq_session *s = rq_session_new();
+    if (s) rq_cli_limits_apply(lim, s);
     rq_batch *b = NULL;
     const char *dir = out ? out : (*dflt = default_dir(study));
     if (!s || !dir) {
@@ -121,35 +170,30 @@ int rq_cmd_sweep(int argc, char **argv)
     const char *study = NULL, *out = NULL;
     int jobs = 0, quiet = 0, no_report = 0;
     unsigned k = 0, n = 0;
-    for (int i = 1; i < argc; i++) {
-        if (rq_cli_is_help(argv[i])) {
-            printf("%s\n\nEvaluate the sweep: or population: of a study, one full study evaluation per point.\n"
-                   "Writes DIR/sweep.csv, DIR/sweep.json (and population.csv/.json), one file per point in\n"
-                   "DIR/points/ (a second run computes only the points missing), DIR/manifest.json, and\n"
-                   "DIR/report.html with DIR/plots/*.svg (heat maps of a 2-D grid, lines of a 1-D sweep,\n"
-                   "scatter of other points, percentiles of a population; docs/batch.md).\n"
-                   "  -o DIR        output directory (default: results/NAME beside the study)\n"
-                   "  --jobs N      points evaluated at once (default: all cores)\n"
-                   "  --shard K/N   only the points i with i mod N = K-1 (merge with 'rideq merge')\n"
-                   "  --no-report   do not write report.html and plots/\n"
-                   "  --quiet       no progress or summary\n",
-                   usage);
-            return 0;
+    rq_cli_limits lim;
+    rq_cli_limits_init(&lim);
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, sweep_opts, usage);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        int used = rq_cli_limits_option(&lim, key, p.arg, usage);
+        if (!used) used = common_option(&p, key, &out, &jobs, &quiet, &no_report);
+        if (used < 0 || key == RQ_CLI_ERROR) return 2;
+        if (used) continue;
+        switch (key) {
+        case 'h': rq_cli_print_help(&sweep_help); return 0;
+        case K_SHARD:
+            if (parse_shard(&p, &k, &n)) return 2;
+            break;
+        case RQ_CLI_K_SET: return set_refused(usage, "a sweep");
+        default:
+            if (study) return rq_cli_usage_error(usage, "one study at a time");
+            study = p.arg;
         }
-        int r = parse_common(argc, argv, i, usage, &out, &jobs, &quiet, &no_report, &k, &n, 1);
-        if (r == -1) return 2;
-        if (r >= 0) {
-            i = r;
-            continue;
-        }
-        if (argv[i][0] == '-') return rq_cli_usage_error(usage, "unknown option '%s'", argv[i]);
-        if (study) return rq_cli_usage_error(usage, "one study at a time");
-        study = argv[i];
     }
     if (!study) return rq_cli_usage_error(usage, "no study given");
     int rc;
     char *dflt = NULL;
-    rq_batch *b = load_batch(study, out, &dflt, &rc);
+    rq_batch *b = load_batch(&lim, study, out, &dflt, &rc);
     if (!b) return rc;
     const char *dir = out ? out : dflt;
     if (!rq_batch_has_sweep(b)) {
@@ -190,33 +234,27 @@ int rq_cmd_optimize(int argc, char **argv)
 {
     const char *study = NULL, *out = NULL;
     int jobs = 0, quiet = 0, no_report = 0;
-    unsigned k = 0, n = 0;
-    for (int i = 1; i < argc; i++) {
-        if (rq_cli_is_help(argv[i])) {
-            printf("%s\n\nMinimise the optimize: objective of a study within the bounds of its variables with\n"
-                   "NLopt (BOBYQA by default).  Writes DIR/optimize.json, DIR/optimize-history.csv and\n"
-                   "DIR/report.html with DIR/plots/ (the objective and the variables at every evaluation).\n"
-                   "  -o DIR        output directory (default: results/NAME beside the study)\n"
-                   "  --jobs N      points of over: evaluated at once (default: all cores)\n"
-                   "  --no-report   do not write report.html and plots/\n"
-                   "  --quiet       no summary\n",
-                   ousage);
-            return 0;
+    rq_cli_limits lim;
+    rq_cli_limits_init(&lim);
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, optimize_opts, ousage);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        int used = rq_cli_limits_option(&lim, key, p.arg, ousage);
+        if (!used) used = common_option(&p, key, &out, &jobs, &quiet, &no_report);
+        if (used < 0 || key == RQ_CLI_ERROR) return 2;
+        if (used) continue;
+        switch (key) {
+        case 'h': rq_cli_print_help(&optimize_help); return 0;
+        case RQ_CLI_K_SET: return set_refused(ousage, "a tuning");
+        default:
+            if (study) return rq_cli_usage_error(ousage, "one study at a time");
+            study = p.arg;
         }
-        int r = parse_common(argc, argv, i, ousage, &out, &jobs, &quiet, &no_report, &k, &n, 0);
-        if (r == -1) return 2;
-        if (r >= 0) {
-            i = r;
-            continue;
-        }
-        if (argv[i][0] == '-') return rq_cli_usage_error(ousage, "unknown option '%s'", argv[i]);
-        if (study) return rq_cli_usage_error(ousage, "one study at a time");
-        study = argv[i];
     }
     if (!study) return rq_cli_usage_error(ousage, "no study given");
     int rc;
     char *dflt = NULL;
-    rq_batch *b = load_batch(study, out, &dflt, &rc);
+    rq_batch *b = load_batch(&lim, study, out, &dflt, &rc);
     if (!b) return rc;
     const char *dir = out ? out : dflt;
     if (!rq_batch_has_optimize(b)) {
@@ -251,39 +289,47 @@ int rq_cmd_optimize(int argc, char **argv)
 /* `rideq batch STUDY... -o DIR [--jobs N]`: many studies at once. */
 static const char busage[] = "usage: rideq batch STUDY... -o DIR [--jobs N] [--quiet]";
 
+static const rq_cli_help batch_help = {
+    busage,
+    "Evaluate many studies at once, --jobs N at a time (default: all cores), each into\n"
+    "DIR/NAME (NAME: the file name without .yaml): a study with sweep: or population: runs\n"
+    "it, any other writes results.json and seats.csv like 'rideq run'.  A study that fails\n"
+    "is reported and does not stop the others.",
+    "  -o, --output DIR  the directory of the studies' directories\n"
+    "  -j, --jobs N      studies evaluated at once (default 0: all cores; --threads N\n"
+    "                    is the same option)\n"
+    "  -q, --quiet       no line per study\n"
+    "  -h, --help        this text\n",
+    0,
+    "  0  every study succeeded\n"
+    "  1  some failed (their count is printed)\n"
+    "  2  bad usage\n",
+    "  rideq batch examples/helicopter/study.yaml examples/large-cabin/study.yaml -o results/batch\n",
+};
+
 int rq_cmd_batch(int argc, char **argv)
 {
     const char *out = NULL;
     int jobs = 0, quiet = 0;
-    unsigned k = 0, n = 0;
     const char **paths = calloc((size_t)argc + 1, sizeof *paths);
     size_t np = 0;
     if (!paths) return 1;
-    for (int i = 1; i < argc; i++) {
-        if (rq_cli_is_help(argv[i])) {
-            printf("%s\n\nEvaluate many studies at once, --jobs N at a time (default: all cores), each into\n"
-                   "DIR/NAME (NAME: the file name without .yaml): a study with sweep: or population: runs\n"
-                   "it, any other writes results.json and seats.csv like 'rideq run'.  A study that fails\n"
-                   "is reported and does not stop the others; the exit status is 0 when all succeeded,\n"
-                   "1 when some failed (their count is printed), 2 for usage errors.\n",
-                   busage);
-            free(paths);
-            return 0;
-        }
-        int r = parse_common(argc, argv, i, busage, &out, &jobs, &quiet, NULL, &k, &n, 0);
-        if (r == -1) {
+    rq_cli_parser p;
+    rq_cli_parser_init(&p, argc, argv, batch_opts, busage);
+    for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
+        int nr = 0;
+        int used = common_option(&p, key, &out, &jobs, &quiet, &nr);
+        if (used < 0 || key == RQ_CLI_ERROR) {
             free(paths);
             return 2;
         }
-        if (r >= 0) {
-            i = r;
-            continue;
-        }
-        if (argv[i][0] == '-') {
+        if (used) continue;
+        if (key == 'h') {
+            rq_cli_print_help(&batch_help);
             free(paths);
-            return rq_cli_usage_error(busage, "unknown option '%s'", argv[i]);
+            return 0;
         }
-        paths[np++] = argv[i];
+        paths[np++] = p.arg;
     }
     if (!np || !out) {
         free(paths);

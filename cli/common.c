@@ -25,23 +25,6 @@ int rq_cli_usage_error(const char *usage, const char *fmt, ...)
     return 2;
 }
 
-int rq_cli_is_help(const char *arg)
-{
-    return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0;
-}
-
-const char *rq_cli_optval(int argc, char **argv, int *i, const char *opt, const char *usage)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(opt);
-    if (strncmp(a, opt, n) == 0 && a[n] == '=') return a + n + 1;
-    if (*i + 1 >= argc) {
-        rq_cli_usage_error(usage, "option '%s' needs a value", opt);
-        return NULL;
-    }
-    return argv[++*i];
-}
-
 int rq_cli_parse_double(const char *text, double *out)
 {
     char *end;
@@ -109,7 +92,7 @@ int rq_cli_color(void)
 /* How to change a setting the library names (rq_diagnostic.setting) from
  * this command line: the library speaks of limits and settings, the
  * command adds its flags. */
-static void flag_note(const char *setting, char *out, size_t size)
+void rq_cli_flag_note(const char *setting, char *out, size_t size)
 {
     static const struct {
         const char *setting, *note;
@@ -142,7 +125,7 @@ static void print_diagnostics(const rq_session *s, FILE *out, int color)
     for (size_t i = 0; i < n; i++) {
         rq_diagnostic d;
         if (rq_session_diagnostic(s, i, &d) != 0) continue;
-        flag_note(d.setting, note, sizeof note);
+        rq_cli_flag_note(d.setting, note, sizeof note);
         size_t len = rq_session_diagnostic_render(s, i, small, sizeof small, color);
         char *text = small;
         if (len + strlen(note) >= sizeof small) {
@@ -194,13 +177,10 @@ void rq_cli_limits_init(rq_cli_limits *l)
     memset(l, 0, sizeof *l);
 }
 
-int rq_cli_limits_option(rq_cli_limits *l, int argc, char **argv, int *i, const char *usage)
+int rq_cli_limits_option(rq_cli_limits *l, int key, const char *v, const char *usage)
 {
-    const char *a = argv[*i];
     double d;
-    if (!strncmp(a, "--max-errors", 12) && (a[12] == '\0' || a[12] == '=')) {
-        const char *v = rq_cli_optval(argc, argv, i, "--max-errors", usage);
-        if (!v) return -1;
+    if (key == RQ_CLI_K_MAX_ERRORS) {
         if (rq_cli_parse_double(v, &d) || d < 1 || d > 1e6 || d != floor(d)) {
             rq_cli_usage_error(usage, "--max-errors needs a positive integer, got '%s'", v);
             return -1;
@@ -208,26 +188,39 @@ int rq_cli_limits_option(rq_cli_limits *l, int argc, char **argv, int *i, const 
         l->max_errors = (int)d;
         return 1;
     }
-    if (!strncmp(a, "--limit", 7) && (a[7] == '\0' || a[7] == '=')) {
-        const char *v = rq_cli_optval(argc, argv, i, "--limit", usage);
-        if (!v) return -1;
-        const char *eq = strchr(v, '=');
-        for (int k = 0; eq && k < RQ_LIMIT_COUNT; k++) {
-            const char *name = rq_limit_name((rq_limit)k);
-            if (strlen(name) == (size_t)(eq - v) && !strncmp(v, name, (size_t)(eq - v))) {
-                if (rq_cli_parse_double(eq + 1, &d) || d < 1 || d > 9e15 || d != floor(d)) {
-                    rq_cli_usage_error(usage, "--limit %s needs a positive integer", name);
-                    return -1;
-                }
-                l->value[k] = (long long)d;
-                return 1;
+    if (key != RQ_CLI_K_LIMIT) return 0;
+    const char *eq = strchr(v, '=');
+    const char *names[RQ_LIMIT_COUNT];
+    for (int k = 0; k < RQ_LIMIT_COUNT; k++) {
+        const char *name = names[k] = rq_limit_name((rq_limit)k);
+        if (eq && strlen(name) == (size_t)(eq - v) && !strncmp(v, name, (size_t)(eq - v))) {
+            if (rq_cli_parse_double(eq + 1, &d) || d < 1 || d > 9e15 || d != floor(d)) {
+                rq_cli_usage_error(usage, "--limit %s needs a positive integer", name);
+                return -1;
             }
+            l->value[k] = (long long)d;
+            return 1;
         }
-        rq_cli_usage_error(usage, "unknown limit '%s' (file-bytes, depth, nodes, alias-nodes, expr-depth, "
-                                  "string-bytes, elements, dofs, states, matrix-entries, csv-rows, csv-cols)", v);
+    }
+    char word[64];
+    snprintf(word, sizeof word, "%.*s", eq ? (int)(eq - v) : (int)strlen(v), v);
+    const char *best = rq_suggest(word, names, RQ_LIMIT_COUNT);
+    fprintf(stderr, "rideq: unknown limit '%s' (", word);
+    for (int k = 0; k < RQ_LIMIT_COUNT; k++) fprintf(stderr, "%s%s", k ? ", " : "", names[k]);
+    fprintf(stderr, "%s)\n", eq ? "" : "; give NAME=N");
+    if (best) fprintf(stderr, "rideq: did you mean '%s'?\n", best);
+    fprintf(stderr, "%s\n", usage);
+    return -1;
+}
+
+int rq_cli_jobs(const rq_cli_parser *p, const char *v)
+{
+    double d;
+    if (rq_cli_parse_double(v, &d) != 0 || d < 0 || d > 1024 || d != (int)d) {
+        rq_cli_usage_error(p->usage, "%s needs a whole number from 0 (all cores) to 1024, got '%s'", p->spelled, v);
         return -1;
     }
-    return 0;
+    return (int)d;
 }
 
 void rq_cli_limits_apply(const rq_cli_limits *l, rq_session *s)

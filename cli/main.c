@@ -12,16 +12,18 @@
 
 #include "cli.h"
 
-static const char usage[] = "usage: rideq [--help] [--version] COMMAND [ARGS...]";
+static const char usage[] = "usage: rideq [--help] [--version] COMMAND [ARGS...]\n"
+                            "       rideq help [COMMAND]";
 
 static const struct {
     const char *name;
     int (*fn)(int, char **);
     const char *what;
 } commands[] = {
-    {"check", rq_cmd_check, "validate files; print diagnostics, nothing when clean"},
+    {"check", rq_cmd_check, "validate files; print diagnostics (text or --json), nothing when clean"},
+    {"info", rq_cmd_info, "describe a file of any kind: channels, ports, params, seats, devices"},
     {"compile", rq_cmd_compile, "compile a network to state space; summary and modes"},
-    {"frf", rq_cmd_frf, "frequency response of a network"},
+    {"frf", rq_cmd_frf, "frequency response of a network, a plant or a study configuration"},
     {"export", rq_cmd_export, "write a plant as a state space (MAT-file or Matrix Market)"},
     {"run", rq_cmd_run, "evaluate a study: couple devices and occupants, rate every seat"},
     {"iso", rq_cmd_iso, "ISO 2631 weightings; rate measured acceleration data"},
@@ -29,16 +31,68 @@ static const struct {
     {"optimize", rq_cmd_optimize, "tune parameters to minimise a result (NLopt BOBYQA/COBYLA)"},
     {"merge", rq_cmd_merge, "merge the shard directories of a sweep"},
     {"batch", rq_cmd_batch, "evaluate many studies in parallel; failures do not stop the others"},
+    {"help", NULL, "describe rideq or one command (rideq help COMMAND)"},
 };
+#define NCOMMANDS (sizeof commands / sizeof commands[0])
 
 static void help(FILE *out)
 {
     fprintf(out, "%s\n\nrideq %s: helicopter ride quality per ISO 2631-1.\n\ncommands:\n", usage,
             rq_version());
-    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        fprintf(out, "  %-9s %s\n", commands[i].name, commands[i].what);
-    fprintf(out, "\n'rideq COMMAND --help' describes one command.\n"
-                 "Exit status: 0 ok, 1 numerical or run failure, 2 bad input or usage.\n");
+    for (size_t i = 0; i < NCOMMANDS; i++) fprintf(out, "  %-9s %s\n", commands[i].name, commands[i].what);
+    fprintf(out, "\noptions:\n"
+                 "  -h, --help     this text\n"
+                 "  -V, --version  the version\n"
+                 "\nOptions of every command follow GNU conventions: --name=VALUE or --name VALUE,\n"
+                 "any unambiguous prefix of a long name (--js for --json), and -- before operands\n"
+                 "that start with '-'.  'rideq help COMMAND' (or 'rideq COMMAND --help')\n"
+                 "describes one command.\n"
+                 "\nexit status:\n%s"
+                 "\nexamples:\n"
+                 "  rideq check examples/helicopter/study.yaml\n"
+                 "  rideq info examples/helicopter/plant.yaml\n"
+                 "  rideq run examples/helicopter/study.yaml -o results\n",
+            rq_cli_exit_status_help);
+}
+
+static long find_command(const char *name)
+{
+    for (size_t i = 0; i < NCOMMANDS; i++)
+        if (strcmp(name, commands[i].name) == 0) return (long)i;
+    return -1;
+}
+
+/* "unknown command" with the nearest command name; returns 2 */
+static int unknown_command(const char *cmd)
+{
+    const char *names[NCOMMANDS];
+    for (size_t i = 0; i < NCOMMANDS; i++) names[i] = commands[i].name;
+    fprintf(stderr, "rideq: unknown command '%s'\n", cmd);
+    const char *best = rq_suggest(cmd, names, NCOMMANDS);
+    if (best) fprintf(stderr, "rideq: did you mean '%s'?\n", best);
+    fprintf(stderr, "%s\n('rideq help' lists the commands)\n", usage);
+    return 2;
+}
+
+/* `rideq help [COMMAND [SUBCOMMAND]]`: the command's own --help */
+static int help_command(int argc, char **argv)
+{
+    if (argc < 2) {
+        help(stdout);
+        return 0;
+    }
+    long c = find_command(argv[1]);
+    if (c < 0) return unknown_command(argv[1]);
+    if (!commands[c].fn) {
+        help(stdout);
+        return 0;
+    }
+    char hflag[] = "--help";
+    char *args[4] = {argv[1], NULL, NULL, NULL};
+    int n = 1;
+    if (argc > 2) args[n++] = argv[2]; /* iso rate */
+    args[n++] = hflag;
+    return commands[c].fn(n, args);
 }
 
 /* The process is the command's, so the command (not the library) sets what
@@ -64,21 +118,23 @@ int main(int argc, char **argv)
 {
     configure_process();
     if (argc < 2) {
-        fprintf(stderr, "rideq: no command given\n%s\n", usage);
+        fprintf(stderr, "rideq: no command given\n%s\n('rideq help' lists the commands)\n", usage);
         return 2;
     }
     const char *cmd = argv[1];
-    if (rq_cli_is_help(cmd)) {
-        help(stdout);
-        return 0;
+    if (cmd[0] == '-' && cmd[1]) {
+        static const rq_cli_opt opts[] = {RQ_CLI_OPT_HELP, {"version", 'V', RQ_CLI_NOARG}, {0}};
+        rq_cli_parser p;
+        char *args[3] = {"rideq", argv[1], NULL};
+        rq_cli_parser_init(&p, 2, args, opts, usage);
+        switch (rq_cli_next(&p)) {
+        case 'h': help(stdout); return 0;
+        case 'V': printf("rideq %s\n", rq_version()); return 0;
+        default: return 2;
+        }
     }
-    if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "-V") == 0) {
-        printf("rideq %s\n", rq_version());
-        return 0;
-    }
-    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(cmd, commands[i].name) == 0) return commands[i].fn(argc - 1, argv + 1);
-    if (cmd[0] == '-') fprintf(stderr, "rideq: unknown option '%s'\n%s\n", cmd, usage);
-    else fprintf(stderr, "rideq: unknown command '%s'\n%s\n", cmd, usage);
-    return 2;
+    long c = find_command(cmd);
+    if (c < 0) return unknown_command(cmd);
+    if (!commands[c].fn) return help_command(argc - 1, argv + 1);
+    return commands[c].fn(argc - 1, argv + 1);
 }

@@ -17,10 +17,12 @@
  * its own notes (the CLI's flags, from rq_diagnostic.setting) renders them
  * itself.
  */
+#include <dirent.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "front.h"
 
@@ -132,31 +134,36 @@ void rq_diag_limit(rq_diag *d, rq_limit which)
     rq_diag_setting(d, rq_limit_name(which));
 }
 
-/* Levenshtein distance, capped: returns a value > cap as soon as it is sure. */
+/* Edit distance with adjacent transpositions (optimal string alignment:
+ * "rnu" is one edit from "run", as a typist sees it), capped: returns a
+ * value > cap as soon as it is sure. */
 static size_t distance(const char *a, const char *b, size_t cap)
 {
     size_t la = strlen(a), lb = strlen(b);
     if (la > 64 || lb > 64) return cap + 1;
     if ((la > lb ? la - lb : lb - la) > cap) return cap + 1;
-    size_t row[65];
-    for (size_t j = 0; j <= lb; j++) row[j] = j;
+    size_t r0[65], r1[65], r2[65]; /* rows i-2, i-1, i */
+    size_t *pp = r0, *prev = r1, *cur = r2;
+    for (size_t j = 0; j <= lb; j++) prev[j] = j;
     for (size_t i = 1; i <= la; i++) {
-        size_t prev = row[0];
-        row[0] = i;
-        size_t best = row[0];
+        cur[0] = i;
+        size_t best = cur[0];
         for (size_t j = 1; j <= lb; j++) {
-            size_t cur = row[j];
             size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            size_t v = prev + cost;
-            if (row[j] + 1 < v) v = row[j] + 1;
-            if (row[j - 1] + 1 < v) v = row[j - 1] + 1;
-            row[j] = v;
-            prev = cur;
+            size_t v = prev[j - 1] + cost;
+            if (prev[j] + 1 < v) v = prev[j] + 1;
+            if (cur[j - 1] + 1 < v) v = cur[j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && pp[j - 2] + 1 < v) v = pp[j - 2] + 1;
+            cur[j] = v;
             if (v < best) best = v;
         }
         if (best > cap) return cap + 1;
+        size_t *t = pp;
+        pp = prev;
+        prev = cur;
+        cur = t;
     }
-    return row[lb];
+    return prev[lb];
 }
 
 const char *rq_suggest(const char *word, const char *const *cands, size_t ncands)
@@ -176,6 +183,55 @@ const char *rq_suggest(const char *word, const char *const *cands, size_t ncands
         }
     }
     return best;
+}
+
+const char *rq_suggest_file(const char *path, char *buf, size_t size)
+{
+    if (!buf || size == 0) return NULL;
+    buf[0] = '\0';
+    if (!path || !*path) return NULL;
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    size_t nd = slash ? (size_t)(slash - path) + 1 : 0; /* the directory, with its '/' */
+    if (!*base) return NULL;
+    char *dir = malloc(nd + 2);
+    if (!dir) return NULL;
+    if (nd) memcpy(dir, path, nd);
+    else dir[nd++] = '.';
+    dir[nd] = '\0';
+    DIR *dp = opendir(dir);
+    free(dir);
+    if (!dp) return NULL;
+    /* the candidates, a few thousand at most (a bigger directory is not
+     * searched beyond them) */
+    enum { MAXN = 4096 };
+    char **names = malloc(MAXN * sizeof *names);
+    size_t n = 0;
+    struct dirent *e;
+    while (names && n < MAXN && (e = readdir(dp)) != NULL) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        if (!(names[n] = strdup(e->d_name))) break;
+        n++;
+    }
+    closedir(dp);
+    const char *best = names ? rq_suggest(base, (const char *const *)names, n) : NULL;
+    const char *out = NULL;
+    size_t keep = slash ? (size_t)(slash - path) + 1 : 0;
+    if (best && keep + strlen(best) < size) {
+        memcpy(buf, path, keep);
+        strcpy(buf + keep, best);
+        out = buf;
+    }
+    for (size_t i = 0; i < n; i++) free(names[i]);
+    free(names);
+    return out;
+}
+
+void rq_diag_suggest_file(rq_session *s, rq_diag *d, const char *path)
+{
+    char near[4096];
+    if (d && path && access(path, F_OK) != 0 && rq_suggest_file(path, near, sizeof near))
+        rq_diag_note(s, d, "did you mean '%s'?", near);
 }
 
 void rq_diag_suggest(rq_session *s, rq_diag *d, const char *word, const char *const *cands,

@@ -76,7 +76,9 @@ void rq_diag_limit(rq_diag *d, rq_limit which);
 void rq_diag_suggest(rq_session *s, rq_diag *d, const char *word,
                      const char *const *cands, size_t ncands);
 /* Closest candidate to word, or NULL when none is close enough. */
-const char *rq_suggest(const char *word, const char *const *cands, size_t ncands);
+/* A note "did you mean 'dir/name'?" on d when path names no file and its
+ * directory holds a near name (rq_suggest_file); nothing otherwise. */
+void rq_diag_suggest_file(rq_session *s, rq_diag *d, const char *path);
 
 /* ---- syntax tree (load.c) ---------------------------------------------- */
 

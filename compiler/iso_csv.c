@@ -676,7 +676,8 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
         rq_status ost = rq_file_open(path, 0, &fp, msg, sizeof msg, NULL);
         if (ost != RQ_OK) {
             const char *f = rq_sstrdup(s, path);
-            rq_error(s, (rq_span){{f, 0, 0}, {f, 0, 0}}, ost == RQ_ERR_IO ? "io" : "not-regular", "%s", msg);
+            rq_diag *d = rq_error(s, (rq_span){{f, 0, 0}, {f, 0, 0}}, ost == RQ_ERR_IO ? "io" : "not-regular", "%s", msg);
+            rq_diag_suggest_file(s, d, path);
             return RQ_ERR_INPUT;
         }
     }

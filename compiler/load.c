@@ -629,7 +629,8 @@ rq_node *rq_load_file(rq_session *s, const char *path_in)
     char msg[200];
     rq_status st = rq_file_open(path, 0, &f, msg, sizeof msg, NULL);
     if (st != RQ_OK) {
-        rq_error(s, (rq_span){{path, 0, 0}, {path, 0, 0}}, st == RQ_ERR_IO ? "io" : "not-regular", "%s", msg);
+        rq_diag *d = rq_error(s, (rq_span){{path, 0, 0}, {path, 0, 0}}, st == RQ_ERR_IO ? "io" : "not-regular", "%s", msg);
+        rq_diag_suggest_file(s, d, path);
         return NULL;
     }
     long long limit = s->limit[RQ_LIMIT_FILE_BYTES];

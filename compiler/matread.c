@@ -116,7 +116,11 @@ static rq_status open_file(const char *path, long long max_bytes, FILE **f, rq_r
     int over = 0;
     rq_status st = rq_file_open(path, bytes_of(max_bytes), f, msg, sizeof msg, &over);
     static const char io[] = "cannot open file";
-    if (st == RQ_ERR_IO && !strncmp(msg, io, sizeof io - 1))
+    char near[4096];
+    if (st == RQ_ERR_IO && !strncmp(msg, io, sizeof io - 1) && access(path, F_OK) != 0 &&
+        rq_suggest_file(path, near, sizeof near))
+        set_err(err, 0, 0, "cannot open '%s'%s (did you mean '%s'?)", path, msg + sizeof io - 1, near);
+    else if (st == RQ_ERR_IO && !strncmp(msg, io, sizeof io - 1))
         set_err(err, 0, 0, "cannot open '%s'%s", path, msg + sizeof io - 1);
     else if (st != RQ_OK)
         set_err(err, 0, 0, "'%s': %s", path, msg);

@@ -199,7 +199,12 @@ static rq_status model_frf(rq_session *s, const char *path, const char *config, 
         for (size_t c = 0; config && c < st->nconf; c++)
             if (!strcmp(st->conf[c].name, config)) conf = (long)c;
         if (conf < 0) {
-            snprintf(err, errlen, "the study has no configuration '%s'", config);
+            const char **names = rq_calloc(st->nconf + 1, sizeof *names);
+            for (size_t c = 0; names && c < st->nconf; c++) names[c] = st->conf[c].name;
+            const char *best = names ? rq_suggest(config, names, st->nconf) : NULL;
+            snprintf(err, errlen, "the study has no configuration '%s'%s%s%s", config, best ? " (did you mean '" : "",
+                     best ? best : "", best ? "'?)" : "");
+            rq_free(names);
             rc = RQ_ERR_INPUT;
             goto done;
         }

@@ -1,7 +1,10 @@
 #!/bin/sh
 # The rideq test suite: unit tests (cmocka), CLI tests, diagnostic tests.
 # Run by `make check`; BUILD names the build directory (default build).
-# Ends with one summary line "N passed, N failed".
+# Ends with one summary line "N passed, N skipped, N failed".  A CLI test
+# that cannot run here (a tool or a privilege missing) exits 77, as in
+# Automake, and is shown as "skip" with its last line (the reason), not as
+# passed.
 # Debian's python3 (with python3-jsonschema and python3-yaml from
 # tools/deps.sh) rather than whatever other python3 comes first on PATH.
 PATH=/usr/bin:$PATH
@@ -11,6 +14,7 @@ RIDEQ=${RIDEQ:-$BUILD/rideq}
 export BUILD RIDEQ
 pass=0
 fail=0
+skipped=0
 failed=""
 log=$BUILD/test-logs
 mkdir -p "$log"
@@ -37,9 +41,14 @@ done
 for t in tests/cli/*.sh; do
   [ -f "$t" ] || continue
   name=cli/$(basename "$t" .sh)
-  if sh "$t" >"$log/cli-$(basename "$t" .sh).log" 2>&1; then
+  sh "$t" >"$log/cli-$(basename "$t" .sh).log" 2>&1
+  st=$?
+  if [ "$st" -eq 0 ]; then
     record "$name" 0
     echo "ok   $name"
+  elif [ "$st" -eq 77 ]; then
+    skipped=$((skipped+1))
+    echo "skip $name ($(tail -n 1 "$log/cli-$(basename "$t" .sh).log"))"
   else
     record "$name" 1
     echo "FAIL $name (log: $log/cli-$(basename "$t" .sh).log)"
@@ -70,5 +79,5 @@ done
 echo "diag tests: $(ls tests/diag/*.yaml 2>/dev/null | wc -l) files checked"
 
 [ -n "$failed" ] && echo "failed:$failed"
-echo "$pass passed, $fail failed"
+echo "$pass passed, $skipped skipped, $fail failed"
 [ "$fail" -eq 0 ]

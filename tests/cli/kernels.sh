@@ -19,7 +19,7 @@ if has avx2 && has fma; then
 fi
 if [ "$paths" = portable ]; then
   echo "kernels: skipped, this CPU has only the portable kernels (no AVX2+FMA)"
-  exit 0
+  exit 77 # skipped (tests/run.sh)
 fi
 echo "kernel paths on this CPU: $paths"
 

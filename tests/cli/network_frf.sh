@@ -14,7 +14,8 @@ ws=examples/occupants/wan-schimmels-1995.yaml
 "$R" frf "$ws" --drive seat --freq 1 --json --csv 2>"$T/err"; [ $? -eq 2 ] || fail "--json --csv must exit 2"
 "$R" frf "$ws" --drive seet --freq 1 2>"$T/err"; [ $? -eq 2 ] || fail "unknown port must exit 2"
 grep -q "has no port 'seet'" "$T/err" || fail "unknown port message"
-grep -q "ports: seat" "$T/err" || fail "port list"
+grep -q "(one of seat)" "$T/err" || fail "port list"
+grep -q "did you mean 'seat'?" "$T/err" || fail "port suggestion"
 "$R" frf "$ws" --drive seat --output nose --freq 1 2>"$T/err"; [ $? -eq 2 ] || fail "unknown output must exit 2"
 "$R" frf "$ws" --drive seat --frob --freq 1 2>"$T/err"; [ $? -eq 2 ] || fail "unknown option must exit 2"
 # an undamped network driven exactly at its fixed-port mode is singular: exit 1

@@ -8,7 +8,7 @@
 # mount the tmpfs; skipped otherwise.
 set -eu
 R=${RIDEQ:-build/rideq}
-skip() { echo "outputs_fulldisk: skipped: $*"; exit 0; }
+skip() { echo "outputs_fulldisk: skipped: $*"; exit 77; } # 77: skipped (tests/run.sh)
 [ "$(id -u)" -eq 0 ] || skip "not root (mounting a tmpfs needs it)"
 T=$(mktemp -d)
 M=$T/disk

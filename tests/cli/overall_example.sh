@@ -96,7 +96,7 @@ grep -q '"exhaustive": false' "$T/e/results.json" || fail "results.json exhausti
 # bad values
 st=0; "$R" run "$H/study.yaml" --overall=fast 2> "$T/err" || st=$?
 [ "$st" -eq 2 ] || fail "--overall=fast must exit 2"
-grep -q "rideq: --overall takes auto, exhaustive or search, got 'fast'" "$T/err" || fail "--overall message"
+grep -q "rideq run: unknown --overall method 'fast' (one of auto, exhaustive, search)" "$T/err" || fail "--overall message"
 st=0; "$R" run "$H/study.yaml" --overall --restarts x 2> "$T/err" || st=$?
 [ "$st" -eq 2 ] || fail "--restarts x must exit 2"
 grep -q "rideq: --restarts needs a count, got 'x'" "$T/err" || fail "--restarts message"

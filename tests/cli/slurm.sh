@@ -10,7 +10,7 @@
 set -eu
 R=${RIDEQ:-build/rideq}
 case $R in /*) ;; *) R=$PWD/$R ;; esac
-skip() { echo "skip: $*"; exit 0; }
+skip() { echo "skip: $*"; exit 77; } # 77: shown as skipped by tests/run.sh
 for c in munged mungekey slurmctld slurmd sbatch sinfo squeue scancel; do
   command -v "$c" >/dev/null 2>&1 || skip "$c is not installed (tools/deps.sh slurm)"
 done
