@@ -33,6 +33,9 @@ void rq_batch_clear(rq_batch *b)
     rq_free(b->conf_name);
     rq_free(b->seat_name);
     rq_free(b->crew);
+    for (size_t i = 0; i < b->nfixed; i++) rq_free(b->fixed_path[i]);
+    rq_free(b->fixed_path);
+    rq_free(b->fixed_value);
     rq_bparam *lists[3] = {b->param, b->var, b->over_param};
     size_t counts[3] = {b->nparams, b->nvar, b->nover_params};
     for (int l = 0; l < 3; l++) {
@@ -663,10 +666,17 @@ static int optimize(rq_session *s, rq_scope *sc, rq_batch *b, const rq_node *opt
 
 /* Probe every path of the batch sections by loading the study once:
  * errors for paths that take nowhere; nominal values recorded. */
-static int probe_load(rq_session *s, const char *path, size_t n, const rq_node **keys, double *nominal,
-                      rq_rt_study **out)
+static int probe_load(rq_session *s, const rq_batch *b, const char *path, size_t n, const rq_node **keys,
+                      double *nominal, rq_rt_study **out)
 {
+    /* a table of its own, with the session's --set (carry_session) first:
+     * the probe load sees the study as every point will */
     s->ovr = NULL;
+    for (size_t k = 0; k < b->nfixed; k++) {
+        const char *label = "--set";
+        rq_span sp = {{label, 0, 0}, {label, 0, 0}};
+        if (rq_override_add(s, b->fixed_path[k], b->fixed_value[k], sp, 0) < 0) return -1;
+    }
     long *ids = rq_salloc(s, (n + 1) * sizeof *ids);
     if (!ids) return -1;
     for (size_t i = 0; i < n; i++)
@@ -682,6 +692,53 @@ static int probe_load(rq_session *s, const char *path, size_t n, const rq_node *
 static void collect_keys(const rq_node *m, const rq_node **keys, size_t *n)
 {
     for (size_t i = 0; m && i < m->n; i++) keys[(*n)++] = m->pairs[i].key;
+}
+
+/* The --set overrides and the limits of s, for the points (each in a
+ * session of its own).  A path both set and swept is an error. */
+static int carry_session(rq_session *s, rq_batch *b, const rq_node **keys, size_t nk)
+{
+    memcpy(b->limit, s->limit, sizeof b->limit);
+    b->max_errors = s->max_errors;
+    size_t n = rq_override_list(s, NULL, NULL, 0);
+    if (!n) return 0;
+    const char **paths = rq_salloc(s, n * sizeof *paths);
+    double *values = rq_salloc(s, n * sizeof *values);
+    b->fixed_path = rq_calloc(n, sizeof *b->fixed_path);
+    b->fixed_value = rq_calloc(n, sizeof *b->fixed_value);
+    if (!paths || !values || !b->fixed_path || !b->fixed_value) return -1;
+    rq_override_list(s, paths, values, n);
+    for (size_t i = 0; i < n; i++) {
+        for (size_t k = 0; k < nk; k++)
+            if (!strcmp(keys[k]->text, paths[i])) {
+                rq_diag *d = rq_error(s, keys[k]->span, "override-swept", "'%s' is both swept here and set with --set",
+                                      paths[i]);
+                rq_diag_note(s, d, "give it in one place: the sweep's values, or --set and no sweep of it");
+                return -1;
+            }
+        if (!(b->fixed_path[i] = cp(paths[i]))) return -1;
+        b->fixed_value[i] = values[i];
+        b->nfixed = i + 1;
+    }
+    return 0;
+}
+
+/* The --set values enter the base hash: a sweep resumed with other values
+ * computes its points again. */
+static void hash_fixed(rq_batch *b)
+{
+    if (!b->nfixed) return;
+    rq_sha256 h;
+    rq_sha256_init(&h);
+    rq_sha256_update(&h, b->base_hash, strlen(b->base_hash));
+    for (size_t i = 0; i < b->nfixed; i++) {
+        char v[40];
+        int len = snprintf(v, sizeof v, "=%.17g", b->fixed_value[i]);
+        rq_sha256_update(&h, "\nset:", 5);
+        rq_sha256_update(&h, b->fixed_path[i], strlen(b->fixed_path[i]));
+        rq_sha256_update(&h, v, (size_t)len);
+    }
+    rq_sha256_hex(&h, b->base_hash);
 }
 
 static rq_status batch_load(rq_session *s, const char *path, rq_batch **out)
@@ -729,7 +786,8 @@ static rq_status batch_load(rq_session *s, const char *path, rq_batch **out)
     double *nominal = rq_salloc(s, cap * sizeof *nominal);
     if (!keys || !nominal) goto fail;
     for (int i = 0; i < 6; i++) collect_keys(maps[i], keys, &nk);
-    if (probe_load(s, path, nk, keys, nominal, &st) != 0) goto fail;
+    if (carry_session(s, b, keys, nk) != 0) goto fail;
+    if (probe_load(s, b, path, nk, keys, nominal, &st) != 0) goto fail;
     /* names for the metrics */
     b->study_name = cp(st->name);
     b->nconf = st->nconf;
@@ -746,6 +804,7 @@ static rq_status batch_load(rq_session *s, const char *path, rq_batch **out)
         b->crew[i] = (unsigned char)st->seat[i].crew;
     }
     if (base_hash(s, raw, path, b->base_hash) != 0) goto fail;
+    hash_fixed(b);
     rq_scope *sc = doc->scope;
     if (sw) {
         const rq_node *seed = rq_map_get(sw_lhs, "seed");

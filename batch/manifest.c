@@ -44,6 +44,12 @@ int rq_manifest_write(const rq_batch *b, const char *dir, char (*hash)[33])
     rq_jsonw_kstr(&w, "kind", kind_name(b->kind));
     rq_jsonw_kstr(&w, "base_hash", b->base_hash);
     rq_jsonw_kbool(&w, "overall", b->overall);
+    if (b->nfixed) { /* --set: in the base hash too */
+        rq_jsonw_key(&w, "overrides");
+        rq_jsonw_obj_begin(&w);
+        for (size_t k = 0; k < b->nfixed; k++) rq_jsonw_knum(&w, b->fixed_path[k], b->fixed_value[k]);
+        rq_jsonw_obj_end(&w);
+    }
     rq_jsonw_key(&w, "shape");
     rq_jsonw_arr_begin(&w, 1);
     for (size_t k = 0; k < b->ndims && k < 16; k++) rq_jsonw_int(&w, (long long)b->shape[k]);

@@ -94,6 +94,14 @@ rq_status rq_point_eval(const rq_batch *b, size_t n, const rq_bparam *param, con
     rq_overall *ov = NULL;
     rq_status rc = RQ_ERR_NOMEM;
     if (!s) return RQ_ERR_NOMEM;
+    /* what the batch's own session was given: limits and --set */
+    for (int k = 0; k < RQ_LIMIT_COUNT; k++) rq_session_set_limit(s, (rq_limit)k, b->limit[k]);
+    if (b->max_errors > 0) rq_session_set_max_errors(s, b->max_errors);
+    for (size_t k = 0; k < b->nfixed; k++) {
+        const char *label = "--set";
+        rq_span sp = {{label, 0, 0}, {label, 0, 0}};
+        if (rq_override_add(s, b->fixed_path[k], b->fixed_value[k], sp, 0) < 0) goto diag;
+    }
     for (size_t k = 0; k < n; k++) {
         rq_span sp = {{param[k].file, param[k].line, param[k].col},
                       {param[k].file, param[k].line, param[k].col + (int)strlen(param[k].path)}};

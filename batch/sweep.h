@@ -108,6 +108,14 @@ struct rq_batch {
     char **conf_name, **seat_name;
     unsigned char *crew;
     int overall;              /* evaluate.overall: every point runs the overall rating */
+    /* what the session that loaded the batch was given, for every point's
+     * own session: the --set overrides (in the base hash too) and the
+     * input limits */
+    size_t nfixed;
+    char **fixed_path;
+    double *fixed_value;
+    long long limit[RQ_LIMIT_COUNT];
+    int max_errors;
 
     /* sweep: or population: */
     int has_sweep;

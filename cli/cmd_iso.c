@@ -509,7 +509,7 @@ static int cmd_rate(int argc, char **argv)
         "  0  success (warnings may have been printed)\n"
         "  1  a numerical failure\n"
         "  2  bad input (a malformed CSV, a rate too low for the weighting) or usage\n",
-        "  rideq iso rate tests/cli/data/iso_z_sine.csv --fs 200 --purpose comfort\n",
+        "  rideq iso rate measured.csv --fs 1000 --axis z=az --purpose comfort\n",
     };
     rq_cli_parser p;
     rq_cli_parser_init(&p, argc, argv, opts, u);
@@ -654,7 +654,7 @@ int rq_cmd_iso(int argc, char **argv)
             0,
             NULL,
             "  rideq iso weights --weighting Wk --freq 1,4,8,16\n"
-            "  rideq iso rate tests/cli/data/iso_z_sine.csv --fs 200\n",
+            "  rideq iso rate measured.csv --fs 1000 --axis z=az\n",
         };
         rq_cli_print_help(&help);
         return 0;

@@ -16,9 +16,9 @@
 #include "cli.h"
 
 static const char usage[] = "usage: rideq sweep STUDY [-o DIR] [--jobs N] [--shard K/N] [--no-report] [--quiet]\n"
-                            "                   [--max-errors N] [--limit NAME=N]...";
+                            "                   [--set PATH=VALUE]... [--max-errors N] [--limit NAME=N]...";
 static const char ousage[] = "usage: rideq optimize STUDY [-o DIR] [--jobs N] [--no-report] [--quiet]\n"
-                             "                      [--max-errors N] [--limit NAME=N]...";
+                             "                      [--set PATH=VALUE]... [--max-errors N] [--limit NAME=N]...";
 
 enum { K_SHARD = RQ_CLI_KEY, K_NOREPORT };
 static const rq_cli_opt sweep_opts[] = {
@@ -37,13 +37,14 @@ static const rq_cli_help sweep_help = {
     "Writes DIR/sweep.csv, DIR/sweep.json (and population.csv/.json), one file per point in\n"
     "DIR/points/ (a second run computes only the points missing), DIR/manifest.json, and\n"
     "DIR/report.html with DIR/plots/*.svg (heat maps of a 2-D grid, lines of a 1-D sweep,\n"
-    "scatter of other points, percentiles of a population; docs/batch.md).\n"
-    "A parameter that is not swept is changed in the study (or with a sweep: list of\n"
-    "one value), not with --set, so that the manifest names every value of every point.",
+    "scatter of other points, percentiles of a population; docs/batch.md).",
     "  -o, --output DIR  output directory (default: results/NAME beside the study)\n"
     "  -j, --jobs N      points evaluated at once (default 0: all cores; --threads N is\n"
     "                    the same option)\n"
     "  --shard K/N       only the points i with i mod N = K-1 (merge with 'rideq merge')\n"
+    "  --set PATH=VALUE  a parameter that is not swept, for every point (as `rideq run\n"
+    "                    --set`; manifest.json records it, and a run with other values\n"
+    "                    computes its points anew)\n"
     "  --no-report       do not write report.html and plots/\n"
     "  -q, --quiet       no progress or summary\n"
     "  -h, --help        this text\n",
@@ -63,6 +64,7 @@ static const rq_cli_help optimize_help = {
     "  -o, --output DIR  output directory (default: results/NAME beside the study)\n"
     "  -j, --jobs N      points of over: evaluated at once (default 0: all cores;\n"
     "                    --threads N is the same option)\n"
+    "  --set PATH=VALUE  a parameter that is not tuned, for every evaluation\n"
     "  --no-report       do not write report.html and plots/\n"
     "  -q, --quiet       no summary\n"
     "  -h, --help        this text\n",
@@ -72,15 +74,6 @@ static const rq_cli_help optimize_help = {
     "  2  bad input or usage\n",
     "  rideq optimize examples/helicopter/optimize-msa.yaml -o results/opt\n",
 };
-
-/* --set on a batch command: the library evaluates each point in a session of
- * its own from the study file, so an override would not reach the points;
- * said so plainly rather than ignored. */
-static int set_refused(const char *use, const char *what)
-{
-    return rq_cli_usage_error(use, "--set does not apply to %s: change the parameter in the study, or sweep it "
-                                   "with a list of one value (docs/batch.md)", what);
-}
 
 /* DIR default: <study dir>/results/<study file name without .yaml> */
 static char *default_dir(const char *study)
@@ -134,10 +127,22 @@ static const char *const sweep_outputs[] = {"sweep.csv", "sweep.json", "populati
  * or 2).  The output directory is out, or when NULL the default (*dflt,
  * malloc'ed; freed on failure); it is refused when it is empty, the root,
  * or holds an output named like a file the study read. */
-static rq_batch *load_batch(const rq_cli_limits *lim, const char *study, const char *out, char **dflt, int *code)
+static rq_batch *load_batch(const rq_cli_limits *lim, const char **sets, int nset, const char *study, const char *out,
+                            char **dflt, int *code)
 {
     rq_session *s = rq_session_new();
     if (s) rq_cli_limits_apply(lim, s);
+    int set_bad = 0;
+    for (int k = 0; s && k < nset; k++) { /* every bad one is reported */
+        double v;
+        if (rq_session_set_override_arg(s, study, sets[k], &v) != RQ_OK) set_bad = 1;
+    }
+    if (set_bad) {
+        *code = rq_cli_finish(s);
+        if (!*code) *code = 2;
+        rq_session_free(s);
+        return NULL;
+    }
     rq_batch *b = NULL;
     const char *dir = out ? out : (*dflt = default_dir(study));
     if (!s || !dir) {
@@ -170,6 +175,8 @@ int rq_cmd_sweep(int argc, char **argv)
     const char *study = NULL, *out = NULL;
     int jobs = 0, quiet = 0, no_report = 0;
     unsigned k = 0, n = 0;
+    const char *sets[256];
+    int nset = 0;
     rq_cli_limits lim;
     rq_cli_limits_init(&lim);
     rq_cli_parser p;
@@ -184,7 +191,10 @@ int rq_cmd_sweep(int argc, char **argv)
         case K_SHARD:
             if (parse_shard(&p, &k, &n)) return 2;
             break;
-        case RQ_CLI_K_SET: return set_refused(usage, "a sweep");
+        case RQ_CLI_K_SET:
+            if (nset == 256) return rq_cli_usage_error(p.usage, "more than 256 --set options");
+            sets[nset++] = p.arg;
+            break;
         default:
             if (study) return rq_cli_usage_error(usage, "one study at a time");
             study = p.arg;
@@ -193,7 +203,7 @@ int rq_cmd_sweep(int argc, char **argv)
     if (!study) return rq_cli_usage_error(usage, "no study given");
     int rc;
     char *dflt = NULL;
-    rq_batch *b = load_batch(&lim, study, out, &dflt, &rc);
+    rq_batch *b = load_batch(&lim, sets, nset, study, out, &dflt, &rc);
     if (!b) return rc;
     const char *dir = out ? out : dflt;
     if (!rq_batch_has_sweep(b)) {
@@ -234,6 +244,8 @@ int rq_cmd_optimize(int argc, char **argv)
 {
     const char *study = NULL, *out = NULL;
     int jobs = 0, quiet = 0, no_report = 0;
+    const char *sets[256];
+    int nset = 0;
     rq_cli_limits lim;
     rq_cli_limits_init(&lim);
     rq_cli_parser p;
@@ -245,7 +257,10 @@ int rq_cmd_optimize(int argc, char **argv)
         if (used) continue;
         switch (key) {
         case 'h': rq_cli_print_help(&optimize_help); return 0;
-        case RQ_CLI_K_SET: return set_refused(ousage, "a tuning");
+        case RQ_CLI_K_SET:
+            if (nset == 256) return rq_cli_usage_error(p.usage, "more than 256 --set options");
+            sets[nset++] = p.arg;
+            break;
         default:
             if (study) return rq_cli_usage_error(ousage, "one study at a time");
             study = p.arg;
@@ -254,7 +269,7 @@ int rq_cmd_optimize(int argc, char **argv)
     if (!study) return rq_cli_usage_error(ousage, "no study given");
     int rc;
     char *dflt = NULL;
-    rq_batch *b = load_batch(&lim, study, out, &dflt, &rc);
+    rq_batch *b = load_batch(&lim, sets, nset, study, out, &dflt, &rc);
     if (!b) return rc;
     const char *dir = out ? out : dflt;
     if (!rq_batch_has_optimize(b)) {

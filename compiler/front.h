@@ -192,6 +192,11 @@ size_t rq_scope_names(const rq_scope *sc, const char **names, size_t max);
 long rq_override_add(rq_session *s, const char *path, double value, rq_span origin, int probe);
 /* Probed value of override id; -1 when it was never applied. */
 int rq_override_probed(const rq_session *s, long id, double *out);
+/* The overrides of s that change a value (not probes: the command line's
+ * --set), in the order they were added: up to max paths (borrowed from s)
+ * and values; returns how many there are.  A batch carries them to the
+ * sessions of its points (batch/batch.c). */
+size_t rq_override_list(const rq_session *s, const char **paths, double *values, size_t max);
 /* The hook rq_doc_load calls on every document it returns: applies the
  * overrides aimed at documents loaded from `from` (rq_nospan: the top-level
  * file).  Returns the number of errors reported. */

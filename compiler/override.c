@@ -120,6 +120,20 @@ long rq_override_add(rq_session *s, const char *path, double value, rq_span orig
     return t->nsyms++;
 }
 
+size_t rq_override_list(const rq_session *s, const char **paths, double *values, size_t max)
+{
+    size_t n = 0;
+    for (const ovr_sym *o = s->ovr ? s->ovr->syms : NULL; o; o = o->next) {
+        if (o->probe) continue;
+        if (n < max) {
+            paths[n] = o->path;
+            values[n] = o->value;
+        }
+        n++;
+    }
+    return n;
+}
+
 static ovr_sym *sym_by_id(const rq_session *s, long id)
 {
     if (!s->ovr) return NULL;

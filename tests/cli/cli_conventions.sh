@@ -127,4 +127,27 @@ done
 "$R" check --set study.m_msa=20 "$S" 2>"$T/err" || fail "check --set on a study"
 expect 2 "" check --set study.m_mas=20 "$S"
 grep -q "m_msa" "$T/err" || fail "check --set: no suggestion for a misspelt parameter"
+# --set on a sweep: every point gets it, as if the study said so (the same
+# study with the value written in), it is in the manifest, another value is
+# a different sweep (its points computed anew), and a path both set and
+# swept is an error
+H=$T/heli
+cp -r examples/helicopter "$H"
+cp -r examples/seats examples/occupants examples/absorbers "$T/"
+printf 'rideq: 1\nkind: study\nuse: study.yaml\nsweep:\n  list:\n    study.m_msa: [10, 20]\n  results: ["msa+mva:a_v.max"]\n' > "$H/s1.yaml"
+sed 's/^  m_mva: 25.0 .*/  m_mva: 30.0/' "$H/study.yaml" > "$H/study30.yaml"
+grep -q '^  m_mva: 30.0$' "$H/study30.yaml" || fail "test setup: m_mva not edited"
+sed 's/use: study.yaml/use: study30.yaml/' "$H/s1.yaml" > "$H/s30.yaml"
+"$R" sweep "$H/s1.yaml" -o "$T/sw-set" --set study.m_mva=30 -q || fail "sweep --set"
+"$R" sweep "$H/s30.yaml" -o "$T/sw-yaml" -q || fail "sweep of the edited study"
+"$R" sweep "$H/s1.yaml" -o "$T/sw-base" -q || fail "sweep without --set"
+cut -d, -f2- "$T/sw-set/sweep.csv" > "$T/a.csv"; cut -d, -f2- "$T/sw-yaml/sweep.csv" > "$T/b.csv"
+cut -d, -f2- "$T/sw-base/sweep.csv" > "$T/c.csv"
+cmp -s "$T/a.csv" "$T/b.csv" || fail "sweep --set study.m_mva=30 differs from the study with m_mva: 30"
+cmp -s "$T/a.csv" "$T/c.csv" && fail "sweep --set changed nothing"
+grep -q '"study.m_mva": 30' "$T/sw-set/manifest.json" || fail "manifest.json does not record --set"
+"$R" sweep "$H/s1.yaml" -o "$T/sw-set" --set study.m_mva=31 > "$T/out" || fail "sweep --set again"
+grep -q "(2 computed, 0 reused" "$T/out" || fail "another --set value reused the points: $(cat "$T/out")"
+expect 2 "" sweep "$H/s1.yaml" -o "$T/sw-x" --set study.m_msa=12
+grep -q "'study.m_msa' is both swept here and set with --set" "$T/err" || fail "set and swept: no error"
 echo "cli conventions ok"
