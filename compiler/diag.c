@@ -214,7 +214,35 @@ const char *rq_suggest_file(const char *path, char *buf, size_t size)
         n++;
     }
     closedir(dp);
-    const char *best = names ? rq_suggest(base, (const char *const *)names, n) : NULL;
+    /* the stems of the names with the same extension ("plnat" for "plant"),
+     * so that a shared ".yaml" does not make unrelated names near; then the
+     * other names whole ("plant.yml" for "plant.yaml") */
+    const char *best = NULL, *ext = strrchr(base, '.');
+    if (names && ext && ext != base) {
+        char **stems = calloc(n + 1, sizeof *stems);
+        char *stem = strndup(base, (size_t)(ext - base));
+        for (size_t i = 0; stems && stem && i < n; i++) {
+            const char *dot = strrchr(names[i], '.');
+            if (dot && dot != names[i] && !strcmp(dot, ext)) stems[i] = strndup(names[i], (size_t)(dot - names[i]));
+        }
+        const char *bs = stems && stem ? rq_suggest(stem, (const char *const *)stems, n) : NULL;
+        for (size_t i = 0; bs && i < n; i++)
+            if (stems[i] == bs) best = names[i];
+        for (size_t i = 0; stems && i < n; i++) free(stems[i]);
+        free(stems);
+        free(stem);
+    }
+    if (!best && names) {
+        /* the others whole, those of the same extension left out (their
+         * stems were not near) */
+        const char **other = calloc(n + 1, sizeof *other);
+        for (size_t i = 0; other && i < n; i++) {
+            const char *dot = strrchr(names[i], '.');
+            if (!(ext && ext != base && dot && dot != names[i] && !strcmp(dot, ext))) other[i] = names[i];
+        }
+        best = other ? rq_suggest(base, other, n) : NULL;
+        free(other);
+    }
     const char *out = NULL;
     size_t keep = slash ? (size_t)(slash - path) + 1 : 0;
     if (best && keep + strlen(best) < size) {
