@@ -227,6 +227,26 @@ int rq_cmd_check(int argc, char **argv)
             rq_jsonw_arr_begin(&w, 0);
             json_diagnostics(&w, s, 0, &nerr, &nwarn);
             if (bs) json_diagnostics(&w, bs, 1, &nerr, &nwarn);
+            if (bst && bs && rq_session_error_count(bs) == 0) { /* a failure without a diagnostic */
+                nerr++;
+                rq_jsonw_obj_begin(&w);
+                rq_jsonw_kstr(&w, "severity", "error");
+                rq_jsonw_kstr(&w, "file", files[i]);
+                rq_jsonw_kint(&w, "line", 0);
+                rq_jsonw_kint(&w, "column", 0);
+                rq_jsonw_kint(&w, "end_line", 0);
+                rq_jsonw_kint(&w, "end_column", 0);
+                rq_jsonw_kstr(&w, "code", "batch");
+                rq_jsonw_kstr(&w, "message", rq_session_errmsg(bs));
+                rq_jsonw_key(&w, "setting");
+                rq_jsonw_null(&w);
+                rq_jsonw_key(&w, "hint");
+                rq_jsonw_null(&w);
+                rq_jsonw_key(&w, "notes");
+                rq_jsonw_arr_begin(&w, 1);
+                rq_jsonw_arr_end(&w);
+                rq_jsonw_obj_end(&w);
+            }
             rq_jsonw_arr_end(&w);
             int dr = rq_session_diagnostics_dropped(s) + (bs ? rq_session_diagnostics_dropped(bs) : 0);
             rq_jsonw_kint(&w, "dropped", dr);

@@ -12,7 +12,7 @@
 
 #include "cli.h"
 
-static const char usage[] = "usage: rideq info [--json] [--max-errors N] [--limit NAME=N]... FILE...";
+static const char usage[] = "usage: rideq info [--json] [--set PATH=VALUE]... [--max-errors N] [--limit NAME=N]... FILE...";
 
 static const rq_cli_help help = {
     usage,
@@ -40,32 +40,42 @@ static const rq_cli_help help = {
 
 int rq_cmd_info(int argc, char **argv)
 {
-    static const rq_cli_opt opts[] = {RQ_CLI_OPT_HELP, {"json", RQ_CLI_K_JSON, RQ_CLI_NOARG}, RQ_CLI_OPT_LIMITS, {0}};
-    int json = 0, nfiles = 0, status = 0;
+    static const rq_cli_opt opts[] = {RQ_CLI_OPT_HELP, {"json", RQ_CLI_K_JSON, RQ_CLI_NOARG},
+                                      {"set", RQ_CLI_K_SET, RQ_CLI_ARG}, RQ_CLI_OPT_LIMITS, {0}};
+    int json = 0, nfiles = 0, status = 0, nset = 0;
     char **files = calloc((size_t)argc + 1, sizeof *files);
+    const char **sets = calloc((size_t)argc + 1, sizeof *sets);
     rq_cli_limits lim;
     rq_cli_limits_init(&lim);
     rq_cli_parser p;
     rq_cli_parser_init(&p, argc, argv, opts, usage);
-    if (!files) return 2;
+    if (!files || !sets) {
+        free(files);
+        free(sets);
+        return 2;
+    }
     for (int key; (key = rq_cli_next(&p)) != RQ_CLI_END;) {
         int used = rq_cli_limits_option(&lim, key, p.arg, usage);
         if (used < 0 || key == RQ_CLI_ERROR) {
             free(files);
+            free(sets);
             return 2;
         }
         if (used) continue;
         if (key == 'h') {
             rq_cli_print_help(&help);
             free(files);
+            free(sets);
             return 0;
         }
         if (key == RQ_CLI_K_JSON) json = 1;
+        else if (key == RQ_CLI_K_SET) sets[nset++] = p.arg;
         else files[nfiles++] = (char *)p.arg;
     }
-    if (!nfiles) {
+    if (!nfiles || (nset && nfiles > 1)) {
         free(files);
-        return rq_cli_usage_error(usage, "info needs a FILE");
+        free(sets);
+        return rq_cli_usage_error(usage, nfiles ? "--set applies to one study" : "info needs a FILE");
     }
     if (json && nfiles > 1) printf("[\n");
     for (int i = 0; i < nfiles; i++) {
@@ -78,7 +88,13 @@ int rq_cmd_info(int argc, char **argv)
         rq_cli_limits_apply(&lim, s);
         if (!json && i) printf("\n");
         if (json && i) printf(",\n");
-        rq_status rc = rq_document_info(s, files[i], json, stdout);
+        rq_status rc = RQ_OK;
+        for (int k = 0; k < nset; k++) {
+            double v;
+            if (rq_session_set_override_arg(s, files[i], sets[k], &v) != RQ_OK) rc = RQ_ERR_INPUT;
+        }
+        if (rc == RQ_OK) rc = rq_document_info(s, files[i], json, stdout);
+        if (rc == RQ_OK && nset && rq_session_check_overrides(s)) rc = RQ_ERR_INPUT;
         int st = rq_cli_finish(s);
         if (rc == RQ_ERR_NOMEM) fprintf(stderr, "rideq: out of memory\n");
         if (rc != RQ_OK) {
@@ -90,5 +106,6 @@ int rq_cmd_info(int argc, char **argv)
     }
     if (json && nfiles > 1) printf("]\n");
     free(files);
+    free(sets);
     return status;
 }

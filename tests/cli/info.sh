@@ -156,6 +156,12 @@ grep -q '^    - msa$' "$T/t" && grep -q 'msa_fl: use: msa-absorber.yaml, attach:
 "$R" info --json examples/helicopter/plant.yaml examples/helicopter/seats.yaml > "$T/two.json" || fail "two files"
 python3 -c "import json,sys; a=json.load(open(sys.argv[1])); assert [d['kind'] for d in a]==['plant','seatmap']" "$T/two.json" \
   || fail "two files: not an array of two"
+# --set: the study as a run with it would see it
+"$R" info --json --set study.m_msa=20 examples/helicopter/study.yaml > "$T/set.json" || fail "info --set"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['params']['m_msa'] == 20, d['params']" "$T/set.json" \
+  || fail "info --set study.m_msa=20 does not show 20"
+"$R" info --set study.m_mas=20 examples/helicopter/study.yaml 2> "$T/err"; [ $? -eq 2 ] || fail "info --set of no parameter"
+grep -q "did you mean 'm_msa'?" "$T/err" || fail "info --set: no suggestion"
 # a broken file: its diagnostics, exit 2, nothing on stdout
 printf 'rideq: 1\nkind: network\nnodes: {a: {mass: -1}}\nelements: []\n' > "$T/bad.yaml"
 "$R" info "$T/bad.yaml" > "$T/out" 2> "$T/err"; [ $? -eq 2 ] || fail "info on a bad file must exit 2"
