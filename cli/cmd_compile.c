@@ -183,15 +183,12 @@ int rq_cmd_compile(int argc, char **argv)
     }
     rq_cli_limits_apply(&lim, s);
     rq_network *net = NULL;
-    const char *kind = rq_document_kind(s, file);
-    if (kind && strcmp(kind, "network") != 0) {
-        fprintf(stderr, "rideq compile: %s is a %s, not a network; 'rideq info %s' describes it%s\n", file, kind,
-                file, !strcmp(kind, "plant") ? ", 'rideq export' writes its state space" : "");
-        rq_session_free(s);
-        return 2;
-    }
     rq_status st = rq_network_compile_file(s, file, &net);
     int status = rq_cli_finish(s);
+    rq_diagnostic d;
+    if (st != RQ_OK && rq_session_diagnostic(s, 0, &d) == 0 && !strcmp(d.code, "wrong-kind"))
+        fprintf(stderr, "rideq compile: compile takes a network; 'rideq info %s' describes any kind%s\n", file,
+                strstr(d.message, "'plant'") ? ", 'rideq export' writes a plant's state space" : "");
     if (st == RQ_OK && outpath && check_outputs(s, outpath) != 0) {
         rq_session_free(s);
         rq_network_free(net);
