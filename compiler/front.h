@@ -76,7 +76,9 @@ void rq_diag_limit(rq_diag *d, rq_limit which);
 void rq_diag_suggest(rq_session *s, rq_diag *d, const char *word,
                      const char *const *cands, size_t ncands);
 /* Closest candidate to word, or NULL when none is close enough. */
-const char *rq_suggest(const char *word, const char *const *cands, size_t ncands);
+/* A note "did you mean 'dir/name'?" on d when path names no file and its
+ * directory holds a near name (rq_suggest_file); nothing otherwise. */
+void rq_diag_suggest_file(rq_session *s, rq_diag *d, const char *path);
 
 /* ---- syntax tree (load.c) ---------------------------------------------- */
 
@@ -195,6 +197,11 @@ int rq_scope_exchange(rq_scope *sc, const char *name, const rq_node **value, rq_
 long rq_override_add(rq_session *s, const char *path, double value, rq_span origin, int probe);
 /* Probed value of override id; -1 when it was never applied. */
 int rq_override_probed(const rq_session *s, long id, double *out);
+/* The overrides of s that change a value (not probes: the command line's
+ * --set), in the order they were added: up to max paths (borrowed from s)
+ * and values; returns how many there are.  A batch carries them to the
+ * sessions of its points (batch/batch.c). */
+size_t rq_override_list(const rq_session *s, const char **paths, double *values, size_t max);
 /* The hook rq_doc_load calls on every document it returns: applies the
  * overrides aimed at documents loaded from `from` (rq_nospan: the top-level
  * file).  Returns the number of errors reported. */
