@@ -169,7 +169,8 @@ leakcheck: all $(TEST_BIN)
 # an earlier `make check` or another prefix is never installed); it is only
 # replaced when its text changes, so an unchanged prefix leaves it alone.
 DOCS     := $(sort $(wildcard docs/*.md)) README.md
-DOC_IMGS := $(sort $(wildcard docs/img/*))
+DOC_IMGS := $(sort $(wildcard docs/img/*.svg docs/img/*.png))
+DOC_PAPER_IMGS := $(sort $(wildcard docs/img/paper/*.svg docs/img/paper/*.png))
 .PHONY: FORCE
 FORCE:
 $(BUILD)/rideq.pc: FORCE
@@ -199,6 +200,7 @@ install: all $(BUILD)/rideq.pc $(BUILD)/rideq.1
 	install -m 644 README.md $(DESTDIR)$(DOCDIR)/README.md
 	install -m 644 $(filter docs/%,$(DOCS)) $(DESTDIR)$(DOCDIR)/docs/
 	$(if $(DOC_IMGS),install -m 644 $(DOC_IMGS) $(DESTDIR)$(DOCDIR)/docs/img/)
+	$(if $(DOC_PAPER_IMGS),install -d $(DESTDIR)$(DOCDIR)/docs/img/paper && install -m 644 $(DOC_PAPER_IMGS) $(DESTDIR)$(DOCDIR)/docs/img/paper/)
 	install -d $(DESTDIR)$(PYTHONDIR)/rideq
 	install -m 644 python/rideq/*.py $(DESTDIR)$(PYTHONDIR)/rideq/
 
