@@ -10,6 +10,9 @@
 PATH=/usr/bin:$PATH
 export PATH
 BUILD=${BUILD:-build}
+# under the sanitizers: leaks of libraries rideq does not own (tests/lsan.supp)
+LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export LSAN_OPTIONS
 RIDEQ=${RIDEQ:-$BUILD/rideq}
 export BUILD RIDEQ
 pass=0
