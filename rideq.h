@@ -187,9 +187,9 @@ RQ_API rq_status rq_outdir_check(const char *dir, const char *command, size_t ni
 /* A result directory written as one set (rideq run -o DIR): results,
  * CSV, report and plots are written into a staging directory
  * (DIR/.rideq-staging-PID) and made visible together by rq_outset_commit:
- * the files are renamed into DIR, then DIR/.rideq-manifest (one line per
- * file: name and size) is written last; the files the previous manifest
- * listed that the new set has not are removed (nothing else in DIR is).
+ * the files are renamed into DIR, the files the previous manifest listed
+ * that the new set has not are removed (nothing else in DIR is), and
+ * DIR/.rideq-manifest (one line per file: name and size) is moved in last.
  * While the files move no manifest is in DIR: a set is complete exactly
  * when the manifest names it.  rq_outset_begin creates DIR, takes a
  * non-blocking flock on DIR/.rideq-lock (NULL with errno EBUSY and a message

@@ -197,6 +197,7 @@ rq_status rq_outdir_check(const char *dir, const char *command, size_t ninputs, 
 
 #define LOCK_NAME ".rideq-lock"
 #define MANIFEST_NAME ".rideq-manifest"
+#define PREVIOUS_NAME ".rideq-previous" /* in a staging directory: the set it replaces */
 #define STAGING_PREFIX ".rideq-staging-"
 #define MANIFEST_HEAD "rideq-manifest 1\n"
 
@@ -337,18 +338,25 @@ static int list_files(const char *dir, const char *sub, char ***v, size_t *n, si
     return rc;
 }
 
-/* Publish a complete staging directory (it holds its manifest): drop the
- * visible manifest (from here until the new one is in place no set is
- * declared complete), rename each file into dir, move the manifest in, then
- * remove the files of the previous set this one does not have. */
+/* Publish a complete staging directory (it holds its manifest), in steps
+ * that a later run can redo after a kill at any point (recover):
+ *   1. the visible manifest moves into the staging directory as the record
+ *      of the previous set (from here until step 4 no set is declared
+ *      complete);
+ *   2. each file of the new set is renamed into dir (one already moved by
+ *      an interrupted publish is in place);
+ *   3. the files of the previous set that the new one does not have are
+ *      removed (only regular files rideq listed, never anything else);
+ *   4. the new manifest is renamed into dir: the set is complete. */
 static int publish(const char *dir, const char *staging)
 {
     char *sman = join(staging, MANIFEST_NAME), *dman = join(dir, MANIFEST_NAME);
+    char *sprev = join(staging, PREVIOUS_NAME);
     size_t nnew = 0, nold = 0;
     char **now = sman ? manifest_read(sman, &nnew) : NULL;
-    char **old = dman ? manifest_read(dman, &nold) : NULL;
-    int rc = now ? 0 : -1;
-    if (rc == 0 && unlink(dman) != 0 && errno != ENOENT) rc = -1;
+    int rc = now && sprev && dman ? 0 : -1;
+    if (rc == 0 && rename(dman, sprev) != 0 && errno != ENOENT) rc = -1;
+    char **old = rc == 0 ? manifest_read(sprev, &nold) : NULL;
     for (size_t k = 0; rc == 0 && k < nnew; k++) {
         char *from = join(staging, now[k]), *to = join(dir, now[k]);
         const char *slash = strchr(now[k], '/');
@@ -358,12 +366,10 @@ static int publish(const char *dir, const char *staging)
             if (!sub || (mkdir(sub, 0777) != 0 && errno != EEXIST)) rc = -1;
             rq_free(sub);
         }
-        /* a file already moved by an interrupted publish is in place */
         if (rc == 0 && (!from || !to || (rename(from, to) != 0 && errno != ENOENT))) rc = -1;
         rq_free(from);
         rq_free(to);
     }
-    if (rc == 0 && rename(sman, dman) != 0) rc = -1;
     for (size_t k = 0; rc == 0 && k < nold; k++) {
         int kept = 0;
         for (size_t j = 0; j < nnew && !kept; j++) kept = !strcmp(old[k], now[j]);
@@ -372,44 +378,44 @@ static int publish(const char *dir, const char *staging)
         if (p && lstat(p, &st) == 0 && S_ISREG(st.st_mode)) unlink(p);
         rq_free(p);
     }
+    if (rc == 0 && rename(sman, dman) != 0) rc = -1;
     int e = errno;
     names_free(now, nnew);
     names_free(old, nold);
     rq_free(sman);
     rq_free(dman);
+    rq_free(sprev);
     errno = e;
     return rc;
 }
 
-/* Remove a staging directory: its files (one level of subdirectories), its
- * subdirectories, itself. */
-static void staging_remove(const char *staging)
+/* Remove a staging directory and everything in it, dot files included (a
+ * run killed while writing its manifest leaves ".rideq-manifest.tmp.PID"):
+ * regular files and symbolic links are unlinked, subdirectories emptied the
+ * same way down to depth levels, then removed. */
+static void tree_remove(const char *path, int depth)
 {
-    char **v = rq_malloc(16 * sizeof *v);
-    size_t n = 0, cap = 16;
-    if (v) {
-        v[0] = NULL;
-        list_files(staging, NULL, &v, &n, &cap);
-    }
-    for (size_t k = 0; k < n; k++) {
-        char *p = join(staging, v[k]);
-        if (p) unlink(p);
-        char *slash = strchr(v[k], '/');
-        if (p && slash) { /* the subdirectory, once empty */
-            p[strlen(staging) + 1 + (size_t)(slash - v[k])] = '\0';
-            rmdir(p);
+    DIR *d = opendir(path);
+    if (d) {
+        for (struct dirent *e; (e = readdir(d));) {
+            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+            char *p = join(path, e->d_name);
+            struct stat st;
+            if (p && lstat(p, &st) == 0) {
+                if (S_ISDIR(st.st_mode)) {
+                    if (depth > 0) tree_remove(p, depth - 1);
+                } else {
+                    unlink(p);
+                }
+            }
+            rq_free(p);
         }
-        rq_free(p);
+        closedir(d);
     }
-    names_free(v, n);
-    char *m = join(staging, MANIFEST_NAME);
-    if (m) unlink(m);
-    rq_free(m);
-    char *plots = join(staging, "plots");
-    if (plots) rmdir(plots);
-    rq_free(plots);
-    rmdir(staging);
+    rmdir(path);
 }
+
+static void staging_remove(const char *staging) { tree_remove(staging, 3); }
 
 /* Under the lock no other writer is alive, so a staging directory left in
  * dir is a killed run's: finish it when it was complete (its manifest was
