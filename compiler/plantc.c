@@ -383,6 +383,169 @@ static int list_or_scalar(rq_session *s, const rq_doc *doc, const rq_node *n, si
     return 0;
 }
 
+/* A matrix field that may also be a MAT-file variable: {mat: FILE,
+ * variable: NAME}; otherwise as read_matrix. */
+static int read_matrix_field(rq_session *s, const rq_doc *doc, const rq_node *n, const char *what, rq_matrix *m)
+{
+    if (n->type != RQ_MAP) return read_matrix(s, doc, n, what, m);
+    memset(m, 0, sizeof *m);
+    const rq_node *mat = rq_map_get(n, "mat"), *var = rq_map_get(n, "variable");
+    const char *path = rq_path_join(s, doc->path, mat->text);
+    if (!path) return -1;
+    rq_data_file_add(s, path);
+    rq_read_err e = {0, 0, "", 0};
+    if (rq_matrix_read_mat(path, var->text, mat_limit(s), file_limit(s), m, &e) != 0) {
+        rq_diag *d = rq_error(s, var->span, "matrix", "%s: %s", what, e.msg);
+        read_limit(d, &e);
+        return -1;
+    }
+    return 0;
+}
+
+/* The residual flexibility of a modal plant (docs/theory.md, "Residual
+ * flexibility"): `residual:` given, or computed from `static:`, the
+ * channels' static flexibility G, as R = G - S with S = sum over the
+ * retained elastic modes (f > 0) of phi phi^T / (mu w^2); rigid-body modes
+ * (f = 0) are not in S, so G must be the elastic flexibility.  Both are
+ * nch x nch, symmetric to 1e-9 of their largest entry (then symmetrised)
+ * and R positive semidefinite to 1e-9 of the static flexibility's largest
+ * eigenvalue.  With `residual: false` the static flexibility only feeds the
+ * truncation check.  Warns (on `static:`) when a channel's share of its
+ * static flexibility captured by the retained modes, S_ii / G_ii, is below
+ * RQ_MODAL_SHARE_MIN and no residual is applied.  p->Rf is set when a
+ * residual applies. */
+#define RQ_MODAL_SHARE_MIN 0.9
+static int modal_residual(rq_session *s, const rq_doc *doc, const rq_node *src, const rq_node *inputs, rq_plant *p,
+                          const double *f, const double *mu)
+{
+    const rq_node *rn = rq_map_get(src, "residual"), *gn = rq_map_get(src, "static");
+    int off = rn && rn->type == RQ_BOOL && !rn->boolean;
+    if (rn && rn->type == RQ_BOOL && rn->boolean) {
+        rq_diag *d = rq_error(s, rn->span, "residual", "'residual: true' names no flexibility");
+        rq_diag_note(s, d, "give the residual flexibility as a matrix, or 'static:' for rideq to compute it");
+        return -1;
+    }
+    if (!rn && !gn) return 0;
+    if (rn && !off && gn) {
+        rq_diag *d = rq_error(s, rn->span, "residual", "give 'residual:' or 'static:', not both");
+        rq_diag_context(s, d, gn->span, "the static flexibility is given here");
+        rq_diag_note(s, d, "'static:' alone makes rideq compute the residual; 'residual: false' with it only checks the truncation");
+        return -1;
+    }
+    if (off && !gn) {
+        rq_error(s, rn->span, "residual", "'residual: false' needs 'static:' (without either, no residual is applied)");
+        return -1;
+    }
+    const rq_node *at = gn ? gn : rn;
+    const char *what = gn ? "the static flexibility" : "the residual flexibility";
+    size_t nch = inputs->n, nm = p->n;
+    rq_matrix X = {0};
+    int rc = -1;
+    double *S = NULL, *W = NULL, *ev = NULL;
+    if (read_matrix_field(s, doc, at, gn ? "static" : "residual", &X) != 0) goto done;
+    if (X.rows != nch || X.cols != nch) {
+        rq_error(s, at->span, "dimension", "%s is %zu x %zu, expected %zu x %zu (one row and column per channel of 'inputs:')",
+                 what, X.rows, X.cols, nch, nch);
+        goto done;
+    }
+    double big = 0;
+    for (size_t k = 0; k < nch * nch; k++) big = fmax(big, fabs(X.v[k]));
+    for (size_t j = 0; j < nch; j++)
+        for (size_t i = j + 1; i < nch; i++) {
+            double a = X.v[i + j * nch], b = X.v[j + i * nch];
+            if (fabs(a - b) > 1e-9 * big) {
+                rq_diag *d = rq_error(s, at->span, "not-symmetric",
+                                      "%s is not symmetric: entry (%zu, %zu) is %.9g, entry (%zu, %zu) is %.9g", what,
+                                      i + 1, j + 1, a, j + 1, i + 1, b);
+                rq_diag_note(s, d, "a flexibility of collocated channels is symmetric (Maxwell-Betti); rows and columns are the channels of 'inputs:' in order");
+                goto done;
+            }
+            X.v[i + j * nch] = X.v[j + i * nch] = 0.5 * (a + b);
+        }
+    /* S: the retained elastic modes' static flexibility */
+    S = rq_calloc(nch * nch + 1, sizeof *S);
+    W = rq_calloc(nch * nch + 1, sizeof *W);
+    ev = rq_calloc(nch + 1, sizeof *ev);
+    if (!S || !W || !ev) {
+        s->oom = 1;
+        goto done;
+    }
+    for (size_t k = 0; k < nm; k++) {
+        if (!(f[k] > 0)) continue; /* a rigid-body mode has no static flexibility */
+        double w = 2 * M_PI * f[k], c = 1.0 / (mu[k] * w * w);
+        for (size_t j = 0; j < nch; j++)
+            for (size_t i = 0; i < nch; i++) S[i + j * nch] += c * p->V[k + i * nm] * p->V[k + j * nm];
+    }
+    /* G (static) = X or S + X; R = G - S or X */
+    for (size_t k = 0; k < nch * nch; k++) W[k] = gn ? X.v[k] : S[k] + X.v[k];
+    if (rq_la_syev(nch, W, nch, ev) != RQ_LA_OK) {
+        s->oom = 1;
+        goto done;
+    }
+    double gmax = ev[nch - 1];
+    for (size_t k = 0; k < nch * nch; k++) W[k] = gn ? X.v[k] - S[k] : X.v[k];
+    double *R = W;
+    double *Rc = rq_malloc((nch * nch + 1) * sizeof *Rc);
+    if (!Rc) {
+        s->oom = 1;
+        goto done;
+    }
+    memcpy(Rc, R, nch * nch * sizeof *Rc);
+    rq_la_err le = rq_la_syev(nch, Rc, nch, ev);
+    rq_free(Rc);
+    if (le != RQ_LA_OK) {
+        s->oom = 1;
+        goto done;
+    }
+    if (!(gmax > 0) || ev[0] < -1e-9 * gmax) {
+        rq_diag *d;
+        if (gn)
+            d = rq_error(s, at->span, "residual",
+                         "the retained modes are more flexible than the static flexibility given: the residual G - S has the "
+                         "eigenvalue %.6g, the static flexibility's largest is %.6g",
+                         ev[0], gmax);
+        else
+            d = rq_error(s, at->span, "residual",
+                         "the residual flexibility is not positive semidefinite: its eigenvalue %.6g (the static "
+                         "flexibility's largest is %.6g)",
+                         ev[0], gmax);
+        rq_diag_note(s, d, "the flexibility of omitted modes is positive semidefinite; check that the modes (frequencies, "
+                           "masses, shapes) and the matrix are of one model, in m/N (rad/N m)");
+        goto done;
+    }
+    /* the truncation check: each channel's captured share */
+    if (off) {
+        size_t worst = 0, nlow = 0;
+        double wshare = 2;
+        for (size_t i = 0; i < nch; i++) {
+            double g = X.v[i + i * nch], share = g > 0 ? S[i + i * nch] / g : 1.0;
+            if (share < RQ_MODAL_SHARE_MIN) nlow++;
+            if (share < wshare) wshare = share, worst = i;
+        }
+        if (nlow) {
+            size_t nel = 0;
+            for (size_t k = 0; k < nm; k++) nel += f[k] > 0;
+            rq_diag *d = rq_warning(s, gn->span, "truncation",
+                                    "the %zu retained elastic mode%s capture%s only %.3g %% of the static flexibility at "
+                                    "channel '%s' (%zu of %zu channels below %g %%), and no residual is applied",
+                                    nel, nel == 1 ? "" : "s", nel == 1 ? "s" : "", 100 * wshare, p->in_name[worst],
+                                    nlow, nch, 100 * RQ_MODAL_SHARE_MIN);
+            rq_diag_note(s, d, "remove 'residual: false' to add the residual flexibility G - S, or retain more modes");
+        }
+        rc = 0;
+        goto done;
+    }
+    p->Rf = R;
+    W = NULL;
+    rc = 0;
+done:
+    rq_matrix_free(&X);
+    rq_free(S);
+    rq_free(W);
+    rq_free(ev);
+    return rc;
+}
+
 static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq_plant *p)
 {
     const rq_node *inputs = rq_map_get(doc->root, "inputs");
@@ -462,6 +625,7 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
         s->oom = 1;
         goto done;
     }
+    if (modal_residual(s, doc, src, inputs, p, f, mu) != 0) goto done;
     rc = 0;
 done:
     rq_matrix_free(&F);

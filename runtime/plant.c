@@ -32,6 +32,7 @@ void rq_plant_free(rq_plant *p)
     rq_free(p->Cv);
     rq_free(p->K);
     rq_free(p->V);
+    rq_free(p->Rf);
     free_names(p->in_name, p->m);
     free_names(p->out_name, p->p);
     rq_free(p->out_order);
@@ -62,7 +63,7 @@ long rq_plant_find_port(const rq_plant *p, const char *name, size_t *out)
     return i;
 }
 
-size_t rq_plant_unknowns(const rq_plant *p) { return p->n; }
+size_t rq_plant_unknowns(const rq_plant *p) { return p->n + (p->form == RQ_PLANT_MODAL && p->Rf ? p->m : 0); }
 
 /* (j omega)^order */
 static rq_cplx jw_pow(double omega, int order)
@@ -156,6 +157,12 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
     if (first && rcond_min) *rcond_min = 0.0; /* nothing evaluated */
     rq_free(rc);
     if (st != RQ_OK) goto done;
+    if (p->form == RQ_PLANT_MODAL && p->Rf) /* the residual flexibility: frequency independent */
+        for (size_t k = 0; k < nw; k++) {
+            rq_cplx *Gk = G + k * ld * ncols;
+            for (size_t j = 0; j < ncols; j++)
+                for (size_t i = 0; i < nrows; i++) Gk[i + j * ld] += p->Rf[rows[i] + cols[j] * p->m];
+        }
     if (p->form == RQ_PLANT_SS)
         for (size_t k = 0; k < nw; k++) {
             rq_cplx *Gk = G + k * ld * ncols;
@@ -192,13 +199,17 @@ void rq_plant_dynamic(const rq_plant *p, double omega, size_t nrows, const size_
             }
         return;
     }
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++)
-            E[i + j * n] = s * s * p->M[i + j * n] + s * p->Cv[i + j * n] + p->K[i + j * n];
+    size_t N = rq_plant_unknowns(p); /* n, or n + channels: z = [q; r], r = R f */
+    for (size_t j = 0; j < N; j++)
+        for (size_t i = 0; i < N; i++)
+            E[i + j * N] = i < n && j < n ? s * s * p->M[i + j * n] + s * p->Cv[i + j * n] + p->K[i + j * n]
+                           : i == j   ? 1.0
+                                      : 0.0;
     for (size_t j = 0; j < ncols; j++)
-        for (size_t i = 0; i < n; i++) Bin[i + j * n] = p->V[i + cols[j] * n];
-    for (size_t k = 0; k < n; k++)
-        for (size_t i = 0; i < nrows; i++) Cout[i + k * nrows] = p->V[k + rows[i] * n];
+        for (size_t i = 0; i < N; i++) Bin[i + j * N] = i < n ? p->V[i + cols[j] * n] : p->Rf[(i - n) + cols[j] * p->m];
+    for (size_t k = 0; k < N; k++)
+        for (size_t i = 0; i < nrows; i++)
+            Cout[i + k * nrows] = k < n ? p->V[k + rows[i] * n] : k - n == rows[i] ? 1.0 : 0.0;
 }
 
 size_t rq_plant_poles(const rq_plant *p, rq_cplx *poles, size_t max, rq_status *st)
@@ -276,6 +287,9 @@ rq_status rq_plant_state_space(const rq_plant *p, size_t nin, const size_t *in, 
             for (size_t i = 0; i < n; i++) B[n + i + j * N] = R[2 * n * n + i + j * n];
         for (size_t k = 0; k < n; k++)
             for (size_t i = 0; i < nout; i++) C[i + k * nout] = p->V[k + out[i] * n];
+        if (p->form == RQ_PLANT_MODAL && p->Rf) /* the residual flexibility: a feedthrough of displacements */
+            for (size_t j = 0; j < nin; j++)
+                for (size_t i = 0; i < nout; i++) D[i + j * nout] = p->Rf[out[i] + in[j] * p->m];
         rq_free(R);
     }
     *nx = N;

@@ -40,6 +40,10 @@ typedef struct rq_plant {
      * channel matrix V (n × nchan) */
     double *M, *Cv, *K;
     double *V;
+    /* modal: the residual (static) flexibility of the channels, nchan ×
+     * nchan, symmetric, added to the displacement receptance as a
+     * frequency-independent term (docs/theory.md); NULL when none */
+    double *Rf;
     /* inputs (m) and outputs (p); for MCK/modal m == p == nchan and the
      * names coincide */
     size_t m, p;
@@ -74,10 +78,13 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
                               size_t ld, int nthreads, double *rcond_min, size_t *bad,
                               struct rq_frf_plan **keep);
 
-/* The plant as E(s) z = Bin f,  d = Cout z (nz unknowns; displacement at
- * outputs rows[], forces at inputs cols[]): fills E (nz×nz), Bin (nz×ncols),
- * Cout (nrows×nz) at s = j omega.  For SS outputs of velocity/acceleration
- * the rows are divided by (j omega)^order so that d is a displacement. */
+/* The plant as E(s) z = Bin f,  d = Cout z (nz = rq_plant_unknowns
+ * unknowns; displacement at outputs rows[], forces at inputs cols[]): fills
+ * E (nz×nz), Bin (nz×ncols), Cout (nrows×nz) at s = j omega.  For SS outputs
+ * of velocity/acceleration the rows are divided by (j omega)^order so that d
+ * is a displacement.  A modal plant with a residual flexibility R has nz =
+ * modes + channels: z = [q; r], r = R f (an identity block of E), d = V^T q
+ * + r. */
 size_t rq_plant_unknowns(const rq_plant *p);
 void rq_plant_dynamic(const rq_plant *p, double omega, size_t nrows, const size_t *rows, size_t ncols,
                       const size_t *cols, rq_cplx *E, rq_cplx *Bin, rq_cplx *Cout);
@@ -86,7 +93,9 @@ void rq_plant_dynamic(const rq_plant *p, double omega, size_t nrows, const size_
  * rq_malloc'ed column-major matrices: A nx×nx, B nx×nin, C nout×nx, D
  * nout×nin).  An MCK or modal plant becomes x = [q; q'] with displacement
  * outputs, which needs an invertible mass matrix (RQ_ERR_NUMERIC when a DOF
- * is massless); a state-space plant keeps its outputs' quantities. */
+ * is massless); a modal plant's residual flexibility is the feedthrough D
+ * of its displacement outputs; a state-space plant keeps its outputs'
+ * quantities. */
 rq_status rq_plant_state_space(const rq_plant *p, size_t nin, const size_t *in, size_t nout, const size_t *out,
                                size_t *nx, double **A, double **B, double **C, double **D);
 

@@ -1,0 +1,9 @@
+rideq: 1
+kind: plant
+name: two-modes
+source:
+  modal:
+    frequencies: [5, 12]
+    shapes: data/modal-shapes.csv
+    residual: data/nan.csv
+inputs: [a.z, b.z]
