@@ -160,6 +160,17 @@ static int describe_plant(ictx *c, inode *root, const rq_doc *doc)
     size_t states = p->form == RQ_PLANT_SS ? p->n : 2 * p->n;
     add_int(c, root, "states", (long long)states);
     if (p->form != RQ_PLANT_SS) add_int(c, root, p->form == RQ_PLANT_MODAL ? "modes" : "dofs", (long long)p->n);
+    if (p->form == RQ_PLANT_MODAL) { /* the truncation check (docs/theory.md, "Residual flexibility") */
+        const rq_node *mod = rq_map_get(src, "modal");
+        inode *t = add(c, root, "truncation", I_OBJ);
+        add_num(c, t, "highest_mode_hz", rq_plant_highest_mode_hz(p));
+        add_str(c, t, "residual", !p->Rf ? "none" : rq_map_get(mod, "static") ? "computed" : "given");
+        if (p->Gs) {
+            inode *sh = add(c, t, "static_share", I_OBJ);
+            for (size_t k = 0; sh && k < p->m; k++)
+                add_num(c, sh, rq_sstrdup(c->s, p->in_name[k]), rq_plant_static_share(p, k));
+        }
+    }
     inode *in = add(c, root, "inputs", I_ARR);
     for (size_t k = 0; in && k < p->m; k++) add_str(c, in, NULL, rq_sstrdup(c->s, p->in_name[k]));
     inode *out = add(c, root, "outputs", I_ARR);

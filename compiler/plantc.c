@@ -415,6 +415,9 @@ static int read_matrix_field(rq_session *s, const rq_doc *doc, const rq_node *n,
  * RQ_MODAL_SHARE_MIN and no residual is applied.  p->Rf is set when a
  * residual applies. */
 #define RQ_MODAL_SHARE_MIN 0.9
+/* The truncation check's frequency criterion: the highest harmonic against
+ * this fraction of the highest retained mode (rq_plant_check_truncation). */
+#define RQ_MODAL_FREQ_FRACTION 0.5
 static int modal_residual(rq_session *s, const rq_doc *doc, const rq_node *src, const rq_node *inputs, rq_plant *p,
                           const double *f, const double *mu)
 {
@@ -513,7 +516,13 @@ static int modal_residual(rq_session *s, const rq_doc *doc, const rq_node *src, 
                            "masses, shapes) and the matrix are of one model, in m/N (rad/N m)");
         goto done;
     }
-    /* the truncation check: each channel's captured share */
+    /* the truncation check: each channel's captured share S_ii / G_ii */
+    p->Gs = rq_malloc((nch + 1) * sizeof *p->Gs);
+    if (!p->Gs) {
+        s->oom = 1;
+        goto done;
+    }
+    for (size_t i = 0; i < nch; i++) p->Gs[i] = gn ? X.v[i + i * nch] : S[i + i * nch] + X.v[i + i * nch];
     if (off) {
         size_t worst = 0, nlow = 0;
         double wshare = 2;
@@ -638,10 +647,62 @@ done:
 
 rq_status rq_plant_load(rq_session *s, const char *path, rq_span from, rq_plant **out)
 {
+    return rq_plant_load_doc(s, path, from, out, NULL);
+}
+
+rq_status rq_plant_load_doc(rq_session *s, const char *path, rq_span from, rq_plant **out, const rq_doc **docp)
+{
     *out = NULL;
+    if (docp) *docp = NULL;
     rq_doc *doc = rq_doc_load(s, path, "plant", NULL, NULL, from);
     if (!doc) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
+    if (docp) *docp = doc;
     return rq_plant_from_doc(s, doc, out);
+}
+
+double rq_plant_static_share(const rq_plant *p, size_t c)
+{
+    if (p->form != RQ_PLANT_MODAL || !p->Gs || c >= p->m) return NAN;
+    double sum = 0;
+    for (size_t k = 0; k < p->n; k++) {
+        double kk = p->K[k + k * p->n], v = p->V[k + c * p->n];
+        if (kk > 0) sum += v * v / kk; /* phi^2 / (mu w^2); rigid-body modes (K = 0) have none */
+    }
+    return p->Gs[c] > 0 ? sum / p->Gs[c] : 1.0;
+}
+
+double rq_plant_highest_mode_hz(const rq_plant *p)
+{
+    double fm = 0;
+    for (size_t k = 0; p->form == RQ_PLANT_MODAL && k < p->n; k++)
+        fm = fmax(fm, sqrt(p->K[k + k * p->n] / p->M[k + k * p->n]) / (2 * M_PI));
+    return fm;
+}
+
+void rq_plant_check_truncation(rq_session *s, const rq_doc *doc, const rq_rt_study *st, rq_span loads_at)
+{
+    const rq_plant *p = st->plant;
+    if (!doc || !p || p->form != RQ_PLANT_MODAL || p->n == 0) return;
+    double fh = 0, fm = 0;
+    size_t top = 0;
+    for (size_t h = 0; h < st->nh; h++) fh = fmax(fh, st->h[h].f_hz);
+    for (size_t h = 0; h < st->band.n * st->nh; h++) fh = fmax(fh, st->band.h[h].f_hz);
+    for (size_t k = 0; k < p->n; k++) {
+        double f = sqrt(p->K[k + k * p->n] / p->M[k + k * p->n]) / (2 * M_PI);
+        if (f > fm) fm = f, top = k;
+    }
+    if (!(fh > RQ_MODAL_FREQ_FRACTION * fm)) return;
+    const rq_node *fn = rq_map_get(rq_map_get(rq_map_get(doc->root, "source"), "modal"), "frequencies");
+    if (!fn) return;
+    rq_diag *d = rq_warning(s, fn->span, "truncation",
+                            "the study evaluates harmonics up to %.6g Hz, %.3g of the highest retained mode (mode %zu, "
+                            "%.6g Hz), above the %g up to which the %zu retained modes%s are trusted",
+                            fh, fh / fm, top + 1, fm, RQ_MODAL_FREQ_FRACTION, p->n,
+                            p->Rf ? " and the residual flexibility" : "");
+    rq_diag_context(s, d, loads_at, "the harmonics are those of these loads");
+    rq_diag_note(s, d, "retain the modes up to at least %.6g Hz (the highest harmonic / %g); modes left out near the "
+                       "harmonics respond dynamically, which no static correction captures",
+                 fh / RQ_MODAL_FREQ_FRACTION, RQ_MODAL_FREQ_FRACTION);
 }
 
 

@@ -614,9 +614,11 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     const rq_node *pn = rq_map_get(sd->root, "plant");
     const rq_node *ln = rq_map_get(sd->root, "loads");
     const rq_node *sn = rq_map_get(sd->root, "seatmap");
-    if (rq_plant_load(s, pn->text, pn->span, &st->plant) != RQ_OK) goto fail;
+    const rq_doc *pdoc = NULL;
+    if (rq_plant_load_doc(s, pn->text, pn->span, &st->plant, &pdoc) != RQ_OK) goto fail;
     rq_doc *ld = rq_doc_load(s, ln->text, "loads", NULL, NULL, ln->span);
     if (!ld || load_loads(s, st, ld) != 0 || load_band(s, st, ld) != 0) goto fail;
+    rq_plant_check_truncation(s, pdoc, st, ln->span); /* modal plants: the harmonics against the modes */
     st->tow_kg = -1;
     const rq_node *tow = rq_map_get(ld->root, "take_off_mass");
     if (tow) {

@@ -33,6 +33,7 @@ void rq_plant_free(rq_plant *p)
     rq_free(p->K);
     rq_free(p->V);
     rq_free(p->Rf);
+    rq_free(p->Gs);
     free_names(p->in_name, p->m);
     free_names(p->out_name, p->p);
     rq_free(p->out_order);

@@ -44,6 +44,10 @@ typedef struct rq_plant {
      * nchan, symmetric, added to the displacement receptance as a
      * frequency-independent term (docs/theory.md); NULL when none */
     double *Rf;
+    /* modal: the diagonal of the channels' static flexibility when known
+     * (given, or the modes' plus the residual), for the truncation check;
+     * NULL otherwise */
+    double *Gs;
     /* inputs (m) and outputs (p); for MCK/modal m == p == nchan and the
      * names coincide */
     size_t m, p;

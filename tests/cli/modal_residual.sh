@@ -87,7 +87,9 @@ for grounded in (True, False):
     plant(f"{tag}_res", wk, Pk, zk, f"    residual: {tag}_residual.csv\n")
     plant(f"{tag}_static", wk, Pk, zk, f"    static: {tag}_static.csv\n")
     plant(f"{tag}_check", wk, Pk, zk, f"    static: {tag}_static.csv\n    residual: false\n")
-    cases[tag] = {"w": w.tolist(), "K": K.tolist(), "C": C.tolist(), "G": G.tolist()}
+    share = np.diag(G - Rres) / np.diag(G)            # captured share per channel
+    cases[tag] = {"w": w.tolist(), "K": K.tolist(), "C": C.tolist(), "G": G.tolist(),
+                  "share": float(share.min()), "worst": chans[int(share.argmin())], "low": int((share < 0.9).sum())}
 json.dump({"m": m.tolist(), "cases": cases}, open(f"{d}/model.json", "w"))
 PY
 for p in all g_trunc g_res g_static f_trunc f_res f_static; do
@@ -224,5 +226,54 @@ for c in a["configurations"]:
         w = max(w, abs(complex(r1, i1) - complex(r2, i2)) / abs(complex(r1, i1)))
 assert len(a["configurations"]) == 2 and w < 1e-9, w
 print(f"study on the corrected plant, interface vs monolithic: {w:.2e}")
+PY
+# (d) the truncation check.  The share: the uncorrected 2-mode plant warns
+# with the share numpy computes, the corrected one (checked above) not.
+for tag in g f; do
+  "$R" check "$T/${tag}_check.yaml" 2>"$T/w" || fail "check ${tag}_check"
+  want=$(python3 -c "
+import json; c = json.load(open('$T/model.json'))['cases']['$tag']
+print('%.3g %% of the static flexibility at channel \'%s\' (%d of 6 channels below 90 %%)' % (100 * c['share'], c['worst'], c['low']))")
+  grep -q "^$T/${tag}_check.yaml:8:13: warning: the 2 retained elastic modes capture only $want, and no residual is applied\$" "$T/w" ||
+    { cat "$T/w"; echo "want: $want"; fail "share warning ${tag}"; }
+done
+# The harmonics: 3.5 Hz is 0.57 of the highest retained mode (6.14 Hz):
+# warned on the plant's frequencies, with or without the residual
+grep -q "^$T/sp.yaml:5:18: warning: the study evaluates harmonics up to 3.5 Hz, 0.57 of the highest retained mode (mode 2, 6.13966 Hz), above the 0.5 up to which the 2 retained modes and the residual flexibility are trusted\$" "$T/ri.err" ||
+  { cat "$T/ri.err"; fail "harmonic warning"; }
+[ "$(grep -c warning "$T/ri.err")" -eq 1 ] || fail "one warning"
+# at 1.5 Hz only (0.24 of it): no warning on the corrected plant; the
+# uncorrected one (residual: false) still warns of its share, once
+sed 's/^  - {frequency: 3.5.*//' "$T/loads.yaml" >"$T/loads2.yaml"
+sed 's/loads: loads.yaml/loads: loads2.yaml/' "$T/study.yaml" >"$T/study2.yaml"
+"$R" check "$T/study2.yaml" 2>"$T/w" || fail "check study2"
+[ ! -s "$T/w" ] || { cat "$T/w"; fail "study2 warns"; }
+sed 's/inputs: \[x1, x2, x3, x4, x5, x6\]/inputs: [x1, x2, x3, x4, x5, S1.z]/' "$T/g_check.yaml" >"$T/sp.yaml"
+"$R" check "$T/study2.yaml" 2>"$T/w" || fail "check study2 uncorrected"
+[ "$(grep -c warning "$T/w")" -eq 1 ] && grep -q "^$T/sp.yaml:8:13: warning: the 2 retained elastic modes capture only" "$T/w" ||
+  { cat "$T/w"; fail "study2 uncorrected warns of its share only"; }
+# `rideq info` reports every channel's share (against its schema and numpy)
+for p in g_res g_static f_check; do "$R" info "$T/$p.yaml" --json >"$T/$p.info" 2>/dev/null || fail "info $p"; done
+"$R" info "$T/g_trunc.yaml" --json >"$T/g_trunc.info" || fail "info g_trunc"
+python3 - "$T" <<'PY'
+import json, sys
+import jsonschema
+import numpy as np
+d = sys.argv[1]
+schema = json.load(open("schemas/info.output.schema.json"))
+model = json.load(open(f"{d}/model.json"))
+for p, residual in (("g_res", "given"), ("g_static", "computed"), ("f_check", "none"), ("g_trunc", "none")):
+    doc = json.load(open(f"{d}/{p}.info"))
+    jsonschema.validate(doc, schema)
+    t = doc["truncation"]
+    assert t["residual"] == residual, (p, t)
+    case = model["cases"][p[0]]
+    assert abs(t["highest_mode_hz"] - case["w"][2 if p[0] == "f" else 1] / (2 * np.pi)) < 1e-12 * t["highest_mode_hz"]
+    if p == "g_trunc":
+        assert "static_share" not in t
+        continue
+    worst = min(t["static_share"], key=t["static_share"].get)
+    assert worst == case["worst"] and abs(t["static_share"][worst] - case["share"]) < 1e-12, (p, t)
+print("info: shares and highest modes agree")
 PY
 echo "modal residual ok"
