@@ -477,8 +477,10 @@ static int modal_residual(rq_session *s, const rq_doc *doc, const rq_node *src, 
         if (!(f[k] > 0)) continue; /* a rigid-body mode has no static flexibility */
         double w = 2 * M_PI * f[k], c = 1.0 / (mu[k] * w * w);
         for (size_t j = 0; j < nch; j++)
-            for (size_t i = 0; i < nch; i++) S[i + j * nch] += c * p->V[k + i * nm] * p->V[k + j * nm];
+            for (size_t i = j; i < nch; i++) S[i + j * nch] += c * p->V[k + i * nm] * p->V[k + j * nm];
     }
+    for (size_t j = 0; j < nch; j++) /* exactly symmetric, as R then is */
+        for (size_t i = j + 1; i < nch; i++) S[j + i * nch] = S[i + j * nch];
     /* G (static) = X or S + X; R = G - S or X */
     for (size_t k = 0; k < nch * nch; k++) W[k] = gn ? X.v[k] : S[k] + X.v[k];
     if (rq_la_syev(nch, W, nch, ev) != RQ_LA_OK) {

@@ -180,6 +180,18 @@ for r in b["responses"]:
 assert len(b["responses"]) == 36 and worst < 1e-9, worst
 print(f"exported state space (D = residual) vs modal plant: {worst:.2e}")
 PY
+# the residual from a MAT-file variable: the export's D (MAT v5) is R
+"$R" export "$T/g_static.yaml" -o "$T/ss.mat" >/dev/null || fail "export mat"
+sed 's|    static: g_static.csv|    residual: {mat: ss.mat, variable: D}|' "$T/g_static.yaml" >"$T/g_mat.yaml"
+"$R" frf "$T/g_mat.yaml" --drive all --freq "$FG" --json >"$T/g_mat.json" || fail "frf g_mat"
+python3 - "$T" <<'PY'
+import json, sys
+d = sys.argv[1]
+a, b = (json.load(open(f"{d}/{p}.json")) for p in ("g_static", "g_mat"))
+w = max(abs(complex(x1, y1) - complex(x2, y2)) / abs(complex(x1, y1))
+        for r, q in zip(a["responses"], b["responses"]) for x1, y1, x2, y2 in zip(r["re"], r["im"], q["re"], q["im"]))
+assert len(b["responses"]) == 36 and w == 0, ("residual from the MAT-file", w)
+PY
 # a study on the corrected plant: the interface path (receptances + R)
 # against the monolithic one (z = [q; r], r = R f), a seat on the last
 # channel and an absorber between x2 and x4
