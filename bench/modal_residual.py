@@ -4,8 +4,8 @@ a truncated modal plant, with and without the residual, against the full
 model.
 
 A generated 400-DOF grounded spring-mass chain (seeded; masses 2-20 kg,
-springs 1e5-1e6 N/m, with two stiff "struts" of 5e8 N/m where most of the
-local flexibility sits in high modes) and Rayleigh damping; 8 channels
+springs 1e5-1e6 N/m, three of them stiff "struts" of 5e8 N/m) and Rayleigh
+damping; 8 channels
 along it, the struts' ends among them.  Its modes come from numpy's
 symmetric eigensolver, the full receptance from a direct complex solve of
 (K - w^2 M + j w C) x = f at the channels.  For 10 ... 100 retained modes,
