@@ -1,6 +1,6 @@
 /*
  * emit.c — a study's results as results.json (schemas/results.schema.json),
- * seats.csv and a text table; with the overall rating attached
+ * seats.csv, harmonics.csv (runtime/emit_harmonics.c) and a text table; with the overall rating attached
  * (rq_results_set_overall) also results.json's "overall" rows (paper Eq.
  * 16 per configuration and n_p), overall.csv and the per-n_p most and least
  * comfortable seat sets in the table.  Numbers are written with 17
@@ -15,6 +15,7 @@
 
 #include "atomic.h"
 #include "emit_band.h"
+#include "emit_harmonics.h"
 #include "enumerate.h"
 #include "frf.h"
 #include "jsonw.h"
@@ -68,6 +69,7 @@ static void json_seat(rq_jsonw *w, const rq_results *r, size_t c, size_t s)
         rq_jsonw_obj_end(w);
     }
     rq_jsonw_obj_end(w);
+    rq_emit_seat_levels_json(w, r, c, s);
     rq_emit_seat_extra_json(w, r, c, s);
     rq_jsonw_obj_end(w);
 }
@@ -344,7 +346,8 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     size_t n = strlen(dir) + 32;
     char *path = rq_malloc(n);
     if (!path) return RQ_ERR_NOMEM;
-    rq_atomic a, b, c, d;
+    rq_atomic a, b, c, d, e;
+    memset(&e, 0, sizeof e);
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
     memset(&c, 0, sizeof c);
@@ -358,6 +361,11 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     FILE *g = rq_atomic_open(&b, path);
     if (!g) goto io;
     write_csv(r, g);
+    snprintf(path, n, "%s/harmonics.csv", dir);
+    FILE *hc = rq_atomic_open(&e, path);
+    if (!hc) goto io;
+    rq_write_harmonics_csv(r, hc);
+    if (rq_atomic_commit(&e) != 0) goto io;
     if (r->overall) {
         snprintf(path, n, "%s/overall.csv", dir);
         FILE *h = rq_atomic_open(&c, path);
@@ -383,6 +391,7 @@ nonfinite:
     rq_atomic_abort(&b);
     rq_atomic_abort(&c);
     rq_atomic_abort(&d);
+    rq_atomic_abort(&e);
     rq_free(path);
     errno = EDOM;
     return RQ_ERR_NUMERIC;
@@ -391,6 +400,7 @@ io:
     rq_atomic_abort(&b);
     rq_atomic_abort(&c);
     rq_atomic_abort(&d);
+    rq_atomic_abort(&e);
     rq_free(path);
     return RQ_ERR_IO;
 }

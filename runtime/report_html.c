@@ -35,9 +35,11 @@ static void h_num(rq_svg *w, double v, int digits)
     rq_page_text(w, "td", "n", b);
 }
 
-static const char *const sec_id[SEC_COUNT] = {"seats", "band", "overall", "seatmaps", "frf", "weighting"};
-static const char *const sec_title[SEC_COUNT] = {"Per-seat comparison", "Rotor-speed band", "Overall rating",
-                                                 "Seat maps", "Frequency responses", "Weighting curves"};
+static const char *const sec_id[SEC_COUNT] = {"seats", "levels", "band", "overall", "seatmaps", "frf",
+                                              "weighting"};
+static const char *const sec_title[SEC_COUNT] = {"Per-seat comparison", "Per-harmonic levels", "Rotor-speed band",
+                                                 "Overall rating", "Seat maps", "Frequency responses",
+                                                 "Weighting curves"};
 
 static const char *form_name(const rq_plant *pl)
 {
@@ -556,11 +558,12 @@ rq_status rq_rep_build_html(rep *R, char **out)
     }
     rq_svg_open(&w, "nav");
     rq_page_open(&w, "ol", NULL);
-    const char *ids[] = {"summary", "seats", "band", "overall", "seatmaps", "frf", "weighting", "model"};
-    const char *names[] = {"Summary", "Per-seat comparison (Fig. 6)", "Rotor-speed band", "Overall rating (Fig. 7)",
+    const char *ids[] = {"summary", "seats", "levels", "band", "overall", "seatmaps", "frf", "weighting", "model"};
+    const char *names[] = {"Summary", "Per-seat comparison (Fig. 6)", "Per-harmonic levels", "Rotor-speed band",
+                           "Overall rating (Fig. 7)",
                            "Seat maps (Fig. 8)", "Frequency responses", "Weighting curves (Fig. 1)",
                            "Model summary and warnings"};
-    for (size_t i = 0; i < 8; i++) {
+    for (size_t i = 0; i < sizeof ids / sizeof *ids; i++) {
         rq_page_open(&w, "li", NULL);
         rq_svg_open(&w, "a");
         rq_svg_attr_fmt(&w, "href", "#%s", ids[i]);
@@ -577,6 +580,7 @@ rq_status rq_rep_build_html(rep *R, char **out)
         rq_svg_attr(&w, "id", sec_id[sec]);
         rq_page_figures(&w, &R->figs, sec);
         if (sec == SEC_SEATS) html_seat_table(&w, R);
+        if (sec == SEC_LEVELS) rq_rep_html_levels(&w, R);
         if ((sec == SEC_OVERALL || sec == SEC_SEATMAP) && !R->ov)
             rq_page_text(&w, "p", "note",
                    "The overall rating over the seating distributions (paper \xC2\xA7" "4.2) is not part of this run, "

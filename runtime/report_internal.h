@@ -12,6 +12,7 @@
  *                     (Fig. 7)
  *   report_seatmap.c  the seat maps (Fig. 8)
  *   report_band.c     the rotor-speed band: PI and a_v against rotor speed
+ *   report_harmonics.c the per-harmonic levels table
  *   report_html.c     report.html: summary, tables, the model, the figures
  * Drawing goes through runtime/plot.c, svg.c and page.c.
  */
@@ -35,7 +36,7 @@
 typedef rq_fig fig; /* runtime/page.h; section is one of SEC_* */
 
 /* The report's sections, in page order (report_html.c names them). */
-enum { SEC_SEATS, SEC_BAND, SEC_OVERALL, SEC_SEATMAP, SEC_FRF, SEC_WEIGHT, SEC_COUNT };
+enum { SEC_SEATS, SEC_LEVELS, SEC_BAND, SEC_OVERALL, SEC_SEATMAP, SEC_FRF, SEC_WEIGHT, SEC_COUNT };
 
 typedef struct dist { /* one seating distribution of the overall rating */
     unsigned char *occ;   /* per seat */
@@ -112,6 +113,9 @@ rq_status rq_rep_seatmaps(rep *R);
 /* plots/band-pi.svg and plots/band-av-CONF.svg when the study has a
  * rotor-speed band (report_band.c). */
 rq_status rq_rep_fig_band(rep *R);
+
+/* The per-harmonic levels table (report_harmonics.c). */
+void rq_rep_html_levels(rq_svg *w, const rep *R);
 
 /* The warnings of the run itself into R (report_html.c). */
 void rq_rep_gather_warnings(rep *R);

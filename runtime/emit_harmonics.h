@@ -1,0 +1,24 @@
+/*
+ * emit_harmonics.h — per-harmonic levels in the outputs of a run
+ * (runtime/emit_harmonics.c; not installed).
+ */
+#ifndef RQ_EMIT_HARMONICS_H
+#define RQ_EMIT_HARMONICS_H
+
+#include <stdio.h>
+
+#include "jsonw.h"
+#include "results.h"
+
+/* Standard acceleration of gravity (m/s^2), for levels in g. */
+#define RQ_STANDARD_GRAVITY 9.80665
+
+/* The level of one complex peak acceleration a (m/s^2): |a| in m/s^2 and
+ * in g, and arg a in degrees [-180, 180]. */
+void rq_harmonic_level(rq_cplx a, double *peak, double *peak_g, double *phase_deg);
+/* results.json: a seat's "levels" {x, y, z: {peak, peak_g, phase_deg}}. */
+void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t s);
+/* harmonics.csv: one row per configuration, seat, harmonic and axis. */
+void rq_write_harmonics_csv(const rq_results *r, FILE *f);
+
+#endif

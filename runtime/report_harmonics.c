@@ -1,0 +1,67 @@
+/*
+ * report_harmonics.c — the report's per-harmonic levels (issue 16): per
+ * seat and harmonic the peak acceleration per axis in g of every
+ * configuration (results.json "levels", harmonics.csv), unweighted.
+ */
+#include <stdio.h>
+
+#include "emit_harmonics.h"
+#include "report_internal.h"
+
+static void td_num(rq_svg *w, double v, int digits)
+{
+    char b[40];
+    rq_rep_fmt_g(b, sizeof b, v, digits);
+    rq_page_text(w, "td", "n", b);
+}
+
+void rq_rep_html_levels(rq_svg *w, const rep *R)
+{
+    const rq_rt_study *st = R->st;
+    const rq_results *r = R->r;
+    rq_page_text(w, "h3", NULL, "Peak acceleration per harmonic (g)");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "seat");
+    rq_page_text(w, "th", NULL, "harmonic (Hz)");
+    for (size_t c = 0; c < st->nconf; c++) {
+        rq_svg_open(w, "th");
+        rq_svg_attr(w, "colspan", "3");
+        rq_svg_text(w, st->conf[c].name);
+        rq_svg_close(w);
+    }
+    rq_svg_close(w);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "");
+    rq_page_text(w, "th", NULL, "");
+    for (size_t c = 0; c < st->nconf; c++) {
+        rq_page_text(w, "th", NULL, "x");
+        rq_page_text(w, "th", NULL, "y");
+        rq_page_text(w, "th", NULL, "z");
+    }
+    rq_svg_close(w);
+    rq_svg_close(w);
+    rq_page_open(w, "tbody", NULL);
+    for (size_t s = 0; s < st->nseats; s++)
+        for (size_t h = 0; h < st->nh; h++) {
+            rq_page_open(w, "tr", NULL);
+            rq_page_text(w, "td", NULL, h ? "" : st->seat[s].name);
+            char b[48];
+            snprintf(b, sizeof b, "%zu (%.5g)", h + 1, st->h[h].f_hz);
+            rq_page_text(w, "td", NULL, b);
+            for (size_t c = 0; c < st->nconf; c++)
+                for (int a = 0; a < 3; a++) {
+                    double pk, g, ph;
+                    rq_harmonic_level(r->conf[c].acc[(size_t)a + 3 * (h + s * st->nh)], &pk, &g, &ph);
+                    td_num(w, g, 3);
+                }
+            rq_svg_close(w);
+        }
+    rq_svg_close(w);
+    rq_svg_close(w);
+    rq_page_text(w, "p", "note",
+                 "Unweighted peak acceleration |a| per axis at each seat's rating point, in g (9.80665 m/s\xC2\xB2), "
+                 "at the nominal rotor speed; results.json (levels) and harmonics.csv give it in m/s\xC2\xB2 and g "
+                 "with its phase.");
+}
