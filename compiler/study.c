@@ -335,6 +335,66 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
     return bad ? -1 : 0;
 }
 
+/* ---- stations --------------------------------------------------------------- */
+
+/* `stations:` of the study (issue 16): named plant outputs rated without an
+ * occupant, `{name, node: N}` (N.x, N.y, N.z) or `{name, channels: {x: CH,
+ * y: CH, z: CH}}` (any of the axes). */
+static int load_stations(rq_session *s, rq_rt_study *st, const rq_doc *sd)
+{
+    const rq_node *list = rq_map_get(sd->root, "stations");
+    if (!list || !st->plant) return 0;
+    st->station = rq_calloc(list->n + 1, sizeof *st->station);
+    if (!st->station) return nomem(s);
+    int bad = 0;
+    for (size_t i = 0; i < list->n; i++) {
+        const rq_node *it = list->items[i];
+        const rq_node *nm = rq_map_get(it, "name"), *node = rq_map_get(it, "node"), *ch = rq_map_get(it, "channels");
+        rq_rt_station *sta = &st->station[st->nstations];
+        for (int a = 0; a < 3; a++) sta->out[a] = -1;
+        int dup = 0;
+        for (size_t k = 0; k < st->nseats && !dup; k++) dup = !strcmp(st->seat[k].name, nm->text);
+        for (size_t k = 0; k < i && !dup; k++)
+            dup = !strcmp(rq_map_get(list->items[k], "name")->text, nm->text) ? 2 : 0;
+        if (dup) {
+            rq_error(s, nm->span, "duplicate", "station '%s': the name is already %s", nm->text,
+                     dup == 2 ? "another station's" : "a seat's");
+            bad++;
+            continue;
+        }
+        if (!node == !ch) {
+            rq_diag_note(s, rq_error(s, it->span, "station", node ? "station '%s': give 'node' or 'channels', not both"
+                                                                  : "station '%s' needs 'node' or 'channels'", nm->text),
+                         "node: N rates N.x, N.y and N.z; channels: {z: CH} names the plant output of each axis");
+            bad++;
+            continue;
+        }
+        int sbad = 0;
+        for (int a = 0; a < 3; a++) {
+            char ax[2] = {(char)('x' + a), 0};
+            const rq_node *cn = ch ? rq_map_get(ch, ax) : node;
+            if (!cn) continue;
+            const char *name = ch ? cn->text : rq_sprintf(s, "%s.%c", node->text, 'x' + a);
+            if (!name) return nomem(s);
+            sta->out[a] = rq_plant_find_output(st->plant, name);
+            if (sta->out[a] < 0) {
+                rq_diag *d = rq_error(s, cn->span, "unknown-channel", "station '%s': the plant has no output '%s' for %c",
+                                      nm->text, name, 'x' + a);
+                suggest_channel(s, d, st->plant, name, 0);
+                sbad = 1;
+                if (node) break; /* one error for the node: the other axes would repeat it */
+            }
+        }
+        if (sbad) {
+            bad++;
+            continue;
+        }
+        if (!(sta->name = rq_strdup(nm->text))) return nomem(s);
+        st->nstations++;
+    }
+    return bad ? -1 : 0;
+}
+
 /* ---- configurations ------------------------------------------------------------- */
 
 static long conf_index(const rq_node *confs, const char *name)
@@ -634,6 +694,7 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     if (loc) rq_iso_location_parse(loc->text, &st->rating.location);
     if (load_seats(s, st, sm) != 0) goto fail;
     if (load_configs(s, st, sd) != 0) goto fail;
+    if (load_stations(s, st, sd) != 0) goto fail;
     const rq_node *r = rq_map_get(sd->root, "rating");
     const rq_node *pu = rq_map_get(r, "purpose"), *ex = rq_map_get(r, "exposure");
     const rq_node *rsp = rq_map_get(r, "rotor_speed");

@@ -210,6 +210,7 @@ static int write_json(const rq_results *r, FILE *out)
         rq_jsonw_obj_end(&w);
     }
     rq_jsonw_arr_end(&w);
+    rq_emit_stations_json(&w, st);
     rq_jsonw_key(&w, "configurations");
     rq_jsonw_obj_begin(&w);
     for (size_t c = 0; c < st->nconf; c++) {
@@ -231,6 +232,7 @@ static int write_json(const rq_results *r, FILE *out)
             json_seat(&w, r, c, s);
         }
         rq_jsonw_obj_end(&w);
+        rq_emit_conf_stations_json(&w, r, c);
         rq_jsonw_obj_end(&w);
     }
     rq_jsonw_obj_end(&w);

@@ -3,7 +3,9 @@
  * configuration and harmonic the peak acceleration per axis (|a| of the
  * complex peak acceleration, in m/s^2 and in g) and its phase (arg a, in
  * degrees), in results.json (a seat's "levels") and harmonics.csv (one row
- * per configuration, seat, harmonic and axis).  Unweighted, like
+ * per configuration, seat, harmonic and axis); the same for the study's
+ * stations (plant outputs rated without an occupant, `stations:`), with
+ * their complex acceleration.  Unweighted, like
  * "acceleration", of which they are the polar form.
  */
 #include <math.h>
@@ -23,12 +25,14 @@ void rq_harmonic_level(rq_cplx a, double *peak, double *peak_g, double *phase_de
     if (*phase_deg == 0) *phase_deg = 0.0; /* -0 as 0 */
 }
 
-void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t s)
+/* "levels" of one rated point: acc holds 3 * nh values, rated[a] says
+ * which axes are written. */
+static void levels_json(rq_jsonw *w, const rq_rt_study *st, const rq_cplx *acc, const int rated[3])
 {
-    const rq_rt_study *st = r->st;
     rq_jsonw_key(w, "levels");
     rq_jsonw_obj_begin(w);
     for (int a = 0; a < 3; a++) {
+        if (!rated[a]) continue;
         char k[2] = {axis_name[a], 0};
         static const char *const field[3] = {"peak", "peak_g", "phase_deg"};
         rq_jsonw_key(w, k);
@@ -38,7 +42,7 @@ void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t
             rq_jsonw_arr_begin(w, 1);
             for (size_t h = 0; h < st->nh; h++) {
                 double v[3];
-                rq_harmonic_level(r->conf[c].acc[(size_t)a + 3 * (h + s * st->nh)], &v[0], &v[1], &v[2]);
+                rq_harmonic_level(acc[(size_t)a + 3 * h], &v[0], &v[1], &v[2]);
                 rq_jsonw_num(w, v[f]);
             }
             rq_jsonw_arr_end(w);
@@ -48,23 +52,104 @@ void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t
     rq_jsonw_obj_end(w);
 }
 
+void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t s)
+{
+    static const int all[3] = {1, 1, 1};
+    levels_json(w, r->st, r->conf[c].acc + 3 * s * r->st->nh, all);
+}
+
+static void station_rated(const rq_rt_station *sta, int rated[3])
+{
+    for (int a = 0; a < 3; a++) rated[a] = sta->out[a] >= 0;
+}
+
+void rq_emit_stations_json(rq_jsonw *w, const rq_rt_study *st)
+{
+    if (!st->nstations) return;
+    rq_jsonw_key(w, "stations");
+    rq_jsonw_arr_begin(w, 0);
+    for (size_t k = 0; k < st->nstations; k++) {
+        rq_jsonw_obj_begin(w);
+        rq_jsonw_kstr(w, "name", st->station[k].name);
+        rq_jsonw_key(w, "channels");
+        rq_jsonw_obj_begin(w);
+        for (int a = 0; a < 3; a++) {
+            char ax[2] = {axis_name[a], 0};
+            if (st->station[k].out[a] >= 0) rq_jsonw_kstr(w, ax, st->plant->out_name[st->station[k].out[a]]);
+        }
+        rq_jsonw_obj_end(w);
+        rq_jsonw_obj_end(w);
+    }
+    rq_jsonw_arr_end(w);
+}
+
+void rq_emit_conf_stations_json(rq_jsonw *w, const rq_results *r, size_t c)
+{
+    const rq_rt_study *st = r->st;
+    if (!st->nstations) return;
+    rq_jsonw_key(w, "stations");
+    rq_jsonw_obj_begin(w);
+    for (size_t k = 0; k < st->nstations; k++) {
+        const rq_cplx *acc = r->conf[c].sta + 3 * k * st->nh;
+        int rated[3];
+        station_rated(&st->station[k], rated);
+        rq_jsonw_key(w, st->station[k].name);
+        rq_jsonw_obj_begin(w);
+        rq_jsonw_key(w, "acceleration");
+        rq_jsonw_obj_begin(w);
+        for (int a = 0; a < 3; a++) {
+            if (!rated[a]) continue;
+            char ax[2] = {axis_name[a], 0};
+            rq_jsonw_key(w, ax);
+            rq_jsonw_obj_begin(w);
+            rq_jsonw_key(w, "re");
+            rq_jsonw_arr_begin(w, 1);
+            for (size_t h = 0; h < st->nh; h++) rq_jsonw_num(w, creal(acc[(size_t)a + 3 * h]));
+            rq_jsonw_arr_end(w);
+            rq_jsonw_key(w, "im");
+            rq_jsonw_arr_begin(w, 1);
+            for (size_t h = 0; h < st->nh; h++) rq_jsonw_num(w, cimag(acc[(size_t)a + 3 * h]));
+            rq_jsonw_arr_end(w);
+            rq_jsonw_obj_end(w);
+        }
+        rq_jsonw_obj_end(w);
+        levels_json(w, st, acc, rated);
+        rq_jsonw_obj_end(w);
+    }
+    rq_jsonw_obj_end(w);
+}
+
+static void csv_rows(FILE *f, const rq_rt_study *st, const char *conf, const char *name, const char *role,
+                     const rq_cplx *acc, const int rated[3])
+{
+    for (size_t h = 0; h < st->nh; h++)
+        for (int a = 0; a < 3; a++) {
+            if (!rated[a]) continue;
+            double pk, g, ph;
+            rq_harmonic_level(acc[(size_t)a + 3 * h], &pk, &g, &ph);
+            fprintf(f, "%s,%s,%s,%zu", conf, name, role, h + 1);
+            rq_emit_csv_num(f, st->h[h].f_hz);
+            fprintf(f, ",%c", axis_name[a]);
+            rq_emit_csv_num(f, pk);
+            rq_emit_csv_num(f, g);
+            rq_emit_csv_num(f, ph);
+            fputc('\n', f);
+        }
+}
+
 void rq_write_harmonics_csv(const rq_results *r, FILE *f)
 {
     const rq_rt_study *st = r->st;
+    static const int all[3] = {1, 1, 1};
     fprintf(f, "configuration,station,role,harmonic,frequency_hz,axis,peak_m_s2,peak_g,phase_deg\n");
-    for (size_t c = 0; c < st->nconf; c++)
+    for (size_t c = 0; c < st->nconf; c++) {
         for (size_t s = 0; s < st->nseats; s++)
-            for (size_t h = 0; h < st->nh; h++)
-                for (int a = 0; a < 3; a++) {
-                    double pk, g, ph;
-                    rq_harmonic_level(r->conf[c].acc[(size_t)a + 3 * (h + s * st->nh)], &pk, &g, &ph);
-                    fprintf(f, "%s,%s,%s,%zu", st->conf[c].name, st->seat[s].name,
-                            st->seat[s].crew ? "crew" : "passenger", h + 1);
-                    rq_emit_csv_num(f, st->h[h].f_hz);
-                    fprintf(f, ",%c", axis_name[a]);
-                    rq_emit_csv_num(f, pk);
-                    rq_emit_csv_num(f, g);
-                    rq_emit_csv_num(f, ph);
-                    fputc('\n', f);
-                }
+            csv_rows(f, st, st->conf[c].name, st->seat[s].name, st->seat[s].crew ? "crew" : "passenger",
+                     r->conf[c].acc + 3 * s * st->nh, all);
+        for (size_t k = 0; k < st->nstations; k++) {
+            int rated[3];
+            station_rated(&st->station[k], rated);
+            csv_rows(f, st, st->conf[c].name, st->station[k].name, "station", r->conf[c].sta + 3 * k * st->nh, rated);
+        }
+    }
 }

@@ -18,7 +18,13 @@
 void rq_harmonic_level(rq_cplx a, double *peak, double *peak_g, double *phase_deg);
 /* results.json: a seat's "levels" {x, y, z: {peak, peak_g, phase_deg}}. */
 void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t s);
-/* harmonics.csv: one row per configuration, seat, harmonic and axis. */
+/* results.json: the top-level "stations" [{name, channels}] (with stations). */
+void rq_emit_stations_json(rq_jsonw *w, const rq_rt_study *st);
+/* results.json: a configuration's "stations" {NAME: {acceleration, levels}}
+ * (with stations; the rated axes only). */
+void rq_emit_conf_stations_json(rq_jsonw *w, const rq_results *r, size_t c);
+/* harmonics.csv: one row per configuration, seat or station, harmonic and
+ * (rated) axis; a station's role is "station". */
 void rq_write_harmonics_csv(const rq_results *r, FILE *f);
 
 #endif

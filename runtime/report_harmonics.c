@@ -1,7 +1,8 @@
 /*
  * report_harmonics.c — the report's per-harmonic levels (issue 16): per
- * seat and harmonic the peak acceleration per axis in g of every
- * configuration (results.json "levels", harmonics.csv), unweighted.
+ * seat (then per station of the study) and harmonic the peak acceleration
+ * per axis in g of every configuration (results.json "levels",
+ * harmonics.csv), unweighted; a dash for a station's axis not rated.
  */
 #include <stdio.h>
 
@@ -23,7 +24,7 @@ void rq_rep_html_levels(rq_svg *w, const rep *R)
     rq_page_open(w, "table", NULL);
     rq_page_open(w, "thead", NULL);
     rq_page_open(w, "tr", NULL);
-    rq_page_text(w, "th", NULL, "seat");
+    rq_page_text(w, "th", NULL, st->nstations ? "seat / station" : "seat");
     rq_page_text(w, "th", NULL, "harmonic (Hz)");
     for (size_t c = 0; c < st->nconf; c++) {
         rq_svg_open(w, "th");
@@ -43,25 +44,34 @@ void rq_rep_html_levels(rq_svg *w, const rep *R)
     rq_svg_close(w);
     rq_svg_close(w);
     rq_page_open(w, "tbody", NULL);
-    for (size_t s = 0; s < st->nseats; s++)
+    for (size_t s = 0; s < st->nseats + st->nstations; s++) {
+        int station = s >= st->nseats;
+        size_t k = station ? s - st->nseats : s;
+        const char *name = station ? st->station[k].name : st->seat[s].name;
         for (size_t h = 0; h < st->nh; h++) {
             rq_page_open(w, "tr", NULL);
-            rq_page_text(w, "td", NULL, h ? "" : st->seat[s].name);
+            rq_page_text(w, "td", NULL, h ? "" : name);
             char b[48];
             snprintf(b, sizeof b, "%zu (%.5g)", h + 1, st->h[h].f_hz);
             rq_page_text(w, "td", NULL, b);
             for (size_t c = 0; c < st->nconf; c++)
                 for (int a = 0; a < 3; a++) {
+                    const rq_cplx *acc = station ? r->conf[c].sta + 3 * k * st->nh : r->conf[c].acc + 3 * s * st->nh;
+                    if (station && st->station[k].out[a] < 0) {
+                        rq_page_text(w, "td", "n", "\xE2\x80\x93");
+                        continue;
+                    }
                     double pk, g, ph;
-                    rq_harmonic_level(r->conf[c].acc[(size_t)a + 3 * (h + s * st->nh)], &pk, &g, &ph);
+                    rq_harmonic_level(acc[(size_t)a + 3 * h], &pk, &g, &ph);
                     td_num(w, g, 3);
                 }
             rq_svg_close(w);
         }
+    }
     rq_svg_close(w);
     rq_svg_close(w);
     rq_page_text(w, "p", "note",
-                 "Unweighted peak acceleration |a| per axis at each seat's rating point, in g (9.80665 m/s\xC2\xB2), "
-                 "at the nominal rotor speed; results.json (levels) and harmonics.csv give it in m/s\xC2\xB2 and g "
-                 "with its phase.");
+                 "Unweighted peak acceleration |a| per axis at each seat's rating point (and each station's plant "
+                 "outputs), in g (9.80665 m/s\xC2\xB2), at the nominal rotor speed; results.json (levels) and "
+                 "harmonics.csv give it in m/s\xC2\xB2 and g with its phase.");
 }

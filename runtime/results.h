@@ -37,6 +37,7 @@ typedef struct rq_conf_result {
     double rcond_min;     /* interface (or monolithic) system */
     double rcond_f_hz;
     rq_cplx *acc;         /* nseats * 3 * nh */
+    rq_cplx *sta;         /* nstations * 3 * nh: the stations' accelerations */
     char *failure;        /* why it could not be evaluated (partial results), or NULL */
     rq_seat_health *health; /* per seat, rating purpose health only; NULL otherwise */
     /* rotor-speed band (st->band.n speeds; runtime/band.c): PI and seat

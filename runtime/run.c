@@ -106,6 +106,8 @@ void rq_rt_study_free(rq_rt_study *st)
         attach_free(&st->seat[s].occupied.at);
     }
     rq_free(st->seat);
+    for (size_t k = 0; k < st->nstations; k++) rq_free(st->station[k].name);
+    rq_free(st->station);
     for (size_t c = 0; c < st->nconf; c++) {
         rq_free(st->conf[c].name);
         for (size_t d = 0; d < st->conf[c].ndev; d++) attach_free(&st->conf[c].dev[d]);
@@ -147,6 +149,7 @@ void rq_results_free(rq_results *r)
     for (size_t c = 0; r->conf && c < r->nconf; c++) {
         rq_free(r->conf[c].seat);
         rq_free(r->conf[c].acc);
+        rq_free(r->conf[c].sta);
         rq_free(r->conf[c].failure);
         rq_free(r->conf[c].health);
         rq_free(r->conf[c].band_pi);
@@ -247,15 +250,16 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
         cr->name = st->conf[c].name;
         cr->seat = rq_calloc(st->nseats + 1, sizeof *cr->seat);
         cr->acc = rq_calloc(3 * st->nh * st->nseats + 1, sizeof *cr->acc);
+        cr->sta = rq_calloc(3 * st->nh * st->nstations + 1, sizeof *cr->sta);
         if (st->rating.purpose == RQ_PURPOSE_HEALTH && !(cr->health = rq_calloc(st->nseats + 1, sizeof *cr->health))) {
             rc = RQ_ERR_NOMEM;
             goto fail;
         }
-        if (!cr->seat || !cr->acc) {
+        if (!cr->seat || !cr->acc || !cr->sta) {
             rc = RQ_ERR_NOMEM;
             goto fail;
         }
-        rq_eval_out eo = {cr->acc, 1.0, 0};
+        rq_eval_out eo = {cr->acc, 1.0, 0, cr->sta};
         rc = o->monolithic ? rq_eval_monolithic(st, c, r->occ, &eo, err, errlen)
                            : rq_eval_coupled(st, ifc, c, r->occ, &eo, err, errlen);
         if (rc == RQ_ERR_NUMERIC && o->keep_partial) {

@@ -68,6 +68,15 @@ typedef struct rq_rt_seat {
     int rate_axis[3];  /* axes rated: x, y, z */
 } rq_rt_seat;
 
+/* A station (`stations:` of the study, issue 16): plant outputs rated
+ * without an occupant, one per axis (-1: axis not rated); the plant's
+ * outputs are displacement-normalized (runtime/plant.h), so the
+ * acceleration is -omega^2 y. */
+typedef struct rq_rt_station {
+    char *name;
+    long out[3];
+} rq_rt_station;
+
 typedef struct rq_rt_config {
     char *name;
     size_t ndev;
@@ -99,6 +108,8 @@ struct rq_study {
     /* evaluate: {overall, occupied} of the study file */
     int eval_overall;          /* evaluate.overall: true */
     unsigned char *eval_occ;   /* evaluate.occupied as a mask, or NULL: everyone */
+    size_t nstations;          /* stations: of the study */
+    rq_rt_station *station;
 };
 typedef struct rq_study rq_rt_study;
 
@@ -116,6 +127,7 @@ typedef struct rq_eval_out {
     rq_cplx *acc;      /* nseats * 3 * nh, seat-major */
     double rcond_min;  /* smallest reciprocal condition of I + H Z over harmonics */
     size_t rcond_h;    /* harmonic where it occurs */
+    rq_cplx *sta;      /* nstations * 3 * nh, station-major (0 for an axis not rated), or NULL: not wanted */
 } rq_eval_out;
 
 /* Plant receptances at the interface for all harmonics, computed once per
