@@ -694,7 +694,7 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     if (loc) rq_iso_location_parse(loc->text, &st->rating.location);
     if (load_seats(s, st, sm) != 0) goto fail;
     if (load_configs(s, st, sd) != 0) goto fail;
-    if (load_stations(s, st, sd) != 0) goto fail;
+    if (load_stations(s, st, sd) != 0 || rq_criteria_load(s, st, sd) != 0) goto fail;
     const rq_node *r = rq_map_get(sd->root, "rating");
     const rq_node *pu = rq_map_get(r, "purpose"), *ex = rq_map_get(r, "exposure");
     const rq_node *rsp = rq_map_get(r, "rotor_speed");
@@ -776,6 +776,8 @@ int rq_kind_check_study(rq_session *s, const rq_doc *doc)
         }
         else load_seats(s, st, doc);
         rq_rt_study_free(st);
+    } else if (!strcmp(doc->kind, "criteria")) {
+        rq_kind_check_criteria(s, doc);
     } else if (!strcmp(doc->kind, "study")) {
         rq_rt_study *st = NULL;
         rq_study_elaborate(s, doc, &st);

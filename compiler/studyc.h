@@ -25,4 +25,9 @@ rq_status rq_plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out);
 /* Elaborate a resolved study document (study.c). */
 rq_status rq_study_elaborate(rq_session *s, const rq_doc *doc, rq_rt_study **out);
 
+/* `criteria:` of a study into st->crit (NULL without); `rideq check` of a
+ * kind: criteria file alone (criteria.c).  0, or -1 with errors on s. */
+int rq_criteria_load(rq_session *s, rq_rt_study *st, const rq_doc *sd);
+int rq_kind_check_criteria(rq_session *s, const rq_doc *doc);
+
 #endif

@@ -348,8 +348,9 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     size_t n = strlen(dir) + 32;
     char *path = rq_malloc(n);
     if (!path) return RQ_ERR_NOMEM;
-    rq_atomic a, b, c, d, e;
+    rq_atomic a, b, c, d, e, k;
     memset(&e, 0, sizeof e);
+    memset(&k, 0, sizeof k);
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
     memset(&c, 0, sizeof c);
@@ -368,6 +369,13 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     if (!hc) goto io;
     rq_write_harmonics_csv(r, hc);
     if (rq_atomic_commit(&e) != 0) goto io;
+    if (r->st->crit) {
+        snprintf(path, n, "%s/criteria.csv", dir);
+        FILE *kc = rq_atomic_open(&k, path);
+        if (!kc) goto io;
+        rq_write_criteria_csv(r, kc);
+        if (rq_atomic_commit(&k) != 0) goto io;
+    }
     if (r->overall) {
         snprintf(path, n, "%s/overall.csv", dir);
         FILE *h = rq_atomic_open(&c, path);
@@ -394,6 +402,7 @@ nonfinite:
     rq_atomic_abort(&c);
     rq_atomic_abort(&d);
     rq_atomic_abort(&e);
+    rq_atomic_abort(&k);
     rq_free(path);
     errno = EDOM;
     return RQ_ERR_NUMERIC;
@@ -403,6 +412,7 @@ io:
     rq_atomic_abort(&c);
     rq_atomic_abort(&d);
     rq_atomic_abort(&e);
+    rq_atomic_abort(&k);
     rq_free(path);
     return RQ_ERR_IO;
 }

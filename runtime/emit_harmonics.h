@@ -27,4 +27,9 @@ void rq_emit_conf_stations_json(rq_jsonw *w, const rq_results *r, size_t c);
  * (rated) axis; a station's role is "station". */
 void rq_write_harmonics_csv(const rq_results *r, FILE *f);
 
+/* criteria.csv (with criteria): one row per configuration and rated point
+ * a limit applies to: class, limits, pass, the worst ratio and where, the
+ * exceedance index. */
+void rq_write_criteria_csv(const rq_results *r, FILE *f);
+
 #endif

@@ -580,7 +580,10 @@ rq_status rq_rep_build_html(rep *R, char **out)
         rq_svg_attr(&w, "id", sec_id[sec]);
         rq_page_figures(&w, &R->figs, sec);
         if (sec == SEC_SEATS) html_seat_table(&w, R);
-        if (sec == SEC_LEVELS) rq_rep_html_levels(&w, R);
+        if (sec == SEC_LEVELS) {
+            rq_rep_html_levels(&w, R);
+            rq_rep_html_criteria(&w, R);
+        }
         if ((sec == SEC_OVERALL || sec == SEC_SEATMAP) && !R->ov)
             rq_page_text(&w, "p", "note",
                    "The overall rating over the seating distributions (paper \xC2\xA7" "4.2) is not part of this run, "

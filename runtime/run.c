@@ -108,6 +108,11 @@ void rq_rt_study_free(rq_rt_study *st)
     rq_free(st->seat);
     for (size_t k = 0; k < st->nstations; k++) rq_free(st->station[k].name);
     rq_free(st->station);
+    if (st->crit) {
+        rq_free(st->crit->name);
+        rq_free(st->crit->limit);
+        rq_free(st->crit);
+    }
     for (size_t c = 0; c < st->nconf; c++) {
         rq_free(st->conf[c].name);
         for (size_t d = 0; d < st->conf[c].ndev; d++) attach_free(&st->conf[c].dev[d]);

@@ -77,6 +77,20 @@ typedef struct rq_rt_station {
     long out[3];
 } rq_rt_station;
 
+/* Vibration criteria (`criteria:` of the study, kind: criteria; issue 16,
+ * compiler/criteria.c): one limit (peak, m/s^2; 0: none) per station class
+ * (RQ_CRIT_CREW, _PASSENGER, _STATION), harmonic and axis. */
+enum { RQ_CRIT_CREW, RQ_CRIT_PASSENGER, RQ_CRIT_STATION, RQ_CRIT_NCLASS };
+#define RQ_CRIT_G 9.80665 /* standard gravity, m/s^2 */
+typedef struct rq_rt_criteria {
+    char *name;                   /* the criteria document's */
+    int has_class[RQ_CRIT_NCLASS];
+    double *limit;                /* [(class * nh + h) * 3 + axis] */
+} rq_rt_criteria;
+
+/* "crew", "passenger", "station" (runtime/criteria.c). */
+const char *rq_criteria_class_name(int c);
+
 typedef struct rq_rt_config {
     char *name;
     size_t ndev;
@@ -110,6 +124,7 @@ struct rq_study {
     unsigned char *eval_occ;   /* evaluate.occupied as a mask, or NULL: everyone */
     size_t nstations;          /* stations: of the study */
     rq_rt_station *station;
+    rq_rt_criteria *crit;      /* criteria: of the study, or NULL */
 };
 typedef struct rq_study rq_rt_study;
 
