@@ -318,6 +318,24 @@ static int describe_loads(ictx *c, inode *root, const rq_doc *doc)
     return rq_session_error_count(c->s) ? -1 : 0;
 }
 
+/* kind: criteria (docs/criteria.md): checked as a study would use it, then
+ * the unit and per class the number of harmonic-order and band limits. */
+static int describe_criteria(ictx *c, inode *root, const rq_doc *doc)
+{
+    if (rq_kind_check_criteria(c->s, doc) != 0 || rq_session_error_count(c->s)) return -1;
+    add_str(c, root, "unit", text_of(rq_map_get(doc->root, "unit")));
+    const rq_node *cls = rq_map_get(doc->root, "classes");
+    inode *o = add(c, root, "classes", I_OBJ);
+    for (size_t k = 0; o && cls && cls->type == RQ_MAP && k < cls->n; k++) {
+        const rq_node *hs = rq_map_get(cls->pairs[k].val, "harmonics"), *bs = rq_map_get(cls->pairs[k].val, "bands");
+        inode *e = add(c, o, cls->pairs[k].key->text, I_OBJ);
+        add_num(c, e, "harmonic_limits", hs ? (double)hs->n : 0);
+        add_num(c, e, "band_limits", bs ? (double)bs->n : 0);
+    }
+    add_params(c, root, doc->scope);
+    return rq_session_error_count(c->s) ? -1 : 0;
+}
+
 static int describe_study(ictx *c, inode *root, const rq_doc *doc, const char *path)
 {
     rq_study *st = NULL;
@@ -568,6 +586,7 @@ rq_status rq_document_info(rq_session *s, const char *path, int json, FILE *out)
     else if (!strcmp(doc->kind, "seatmap")) rc = describe_seatmap(&c, root, doc);
     else if (!strcmp(doc->kind, "loads")) rc = describe_loads(&c, root, doc);
     else if (!strcmp(doc->kind, "study")) rc = describe_study(&c, root, doc, path);
+    else if (!strcmp(doc->kind, "criteria")) rc = describe_criteria(&c, root, doc);
     else {
         rq_error(s, rq_nospan, "info-kind", "%s: no description for a '%s' document", path, doc->kind);
         rc = -1;

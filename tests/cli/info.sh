@@ -140,7 +140,7 @@ pl = json.load(open(os.path.join(d, "examples_helicopter_plant.yaml.json")))
 air = yaml.safe_load(open("examples/helicopter/airframe.yaml"))
 if pl["dofs"] != 6 * len(air["nodes"]):
     fail(f"plant dofs {pl['dofs']} != 6 x {len(air['nodes'])} nodes")
-if kinds != {"plant", "network", "seatmap", "loads", "study"}:
+if kinds != {"plant", "network", "seatmap", "loads", "study", "criteria"}:
     fail(f"kinds {kinds}")
 print(f"{len(glob.glob(os.path.join(d, '*.json')))} info documents valid")
 PY
