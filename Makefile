@@ -169,7 +169,7 @@ leakcheck: all $(TEST_BIN)
 # an earlier `make check` or another prefix is never installed); it is only
 # replaced when its text changes, so an unchanged prefix leaves it alone.
 DOCS     := $(sort $(wildcard docs/*.md)) README.md
-DOC_IMGS := $(sort $(wildcard docs/img/*))
+DOC_IMGS := $(sort $(wildcard docs/img/*.*))  # files: docs/img/paper/ is a directory
 .PHONY: FORCE
 FORCE:
 $(BUILD)/rideq.pc: FORCE

@@ -204,7 +204,8 @@ void rq_write_harmonics_csv(const rq_results *r, FILE *f)
         for (size_t k = 0; k < st->nstations; k++) {
             int rated[3];
             station_rated(&st->station[k], rated);
-            csv_rows(f, st, st->conf[c].name, st->station[k].name, "station", RQ_CRIT_STATION, r->conf[c].sta + 3 * k * st->nh, rated);
+            csv_rows(f, st, st->conf[c].name, st->station[k].name, "station", RQ_CRIT_STATION,
+                     r->conf[c].sta + 3 * k * st->nh, rated);
         }
     }
 }

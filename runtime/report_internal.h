@@ -116,6 +116,8 @@ rq_status rq_rep_fig_band(rep *R);
 
 /* The per-harmonic levels table (report_harmonics.c). */
 void rq_rep_html_levels(rq_svg *w, const rep *R);
+/* plots/levels-POINT.svg of every seat and station (report_harmonics.c). */
+rq_status rq_rep_fig_levels(rep *R);
 /* The criteria table, with criteria (report_harmonics.c). */
 void rq_rep_html_criteria(rq_svg *w, const rep *R);
 

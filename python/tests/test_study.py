@@ -15,7 +15,11 @@ from util import ROOT, cli, cli_json, cplx, path, same
 STUDY = "examples/helicopter/study.yaml"
 
 
-JSON_ONLY = {"band_worst"}
+# read from res.json() only: the rotor-speed band's worst case, the
+# per-harmonic levels and criteria verdicts (the polar form of
+# "acceleration" and its ratios to limits; tests/cli/harmonic_levels.sh,
+# criteria.sh)
+JSON_ONLY = {"band_worst", "levels", "criteria"}
 
 
 def seat_json(s):
@@ -45,7 +49,6 @@ class TestRun(unittest.TestCase):
             for sname, s in c.seats.items():
                 mine = seat_json(s)
                 theirs = rc["seats"][sname]
-                # the rotor-speed band's worst case is read from res.json() only
                 self.assertLessEqual(set(theirs) - set(mine), JSON_ONLY, "%s.%s keys" % (name, sname))
                 same(self, mine, {k: v for k, v in theirs.items() if k not in JSON_ONLY}, "%s.%s" % (name, sname))
         # the whole document, as the library prints it for Python
