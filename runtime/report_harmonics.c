@@ -24,16 +24,16 @@ static void td_num(rq_svg *w, double v, int digits)
     rq_page_text(w, "td", "n", b);
 }
 
-void rq_rep_html_levels(rq_svg *w, const rep *R)
+/* Open a table and write its two header rows: the two label columns, then
+ * per configuration its name over three columns named sub. */
+static void table_head(rq_svg *w, const rq_rt_study *st, const char *first, const char *second,
+                       const char *const sub[3])
 {
-    const rq_rt_study *st = R->st;
-    const rq_results *r = R->r;
-    rq_page_text(w, "h3", NULL, "Peak acceleration per harmonic (g)");
     rq_page_open(w, "table", NULL);
     rq_page_open(w, "thead", NULL);
     rq_page_open(w, "tr", NULL);
-    rq_page_text(w, "th", NULL, st->nstations ? "seat / station" : "seat");
-    rq_page_text(w, "th", NULL, "harmonic (Hz)");
+    rq_page_text(w, "th", NULL, first);
+    rq_page_text(w, "th", NULL, second);
     for (size_t c = 0; c < st->nconf; c++) {
         rq_svg_open(w, "th");
         rq_svg_attr(w, "colspan", "3");
@@ -44,13 +44,19 @@ void rq_rep_html_levels(rq_svg *w, const rep *R)
     rq_page_open(w, "tr", NULL);
     rq_page_text(w, "th", NULL, "");
     rq_page_text(w, "th", NULL, "");
-    for (size_t c = 0; c < st->nconf; c++) {
-        rq_page_text(w, "th", NULL, "x");
-        rq_page_text(w, "th", NULL, "y");
-        rq_page_text(w, "th", NULL, "z");
-    }
+    for (size_t c = 0; c < st->nconf; c++)
+        for (int k = 0; k < 3; k++) rq_page_text(w, "th", NULL, sub[k]);
     rq_svg_close(w);
     rq_svg_close(w);
+}
+
+void rq_rep_html_levels(rq_svg *w, const rep *R)
+{
+    const rq_rt_study *st = R->st;
+    const rq_results *r = R->r;
+    rq_page_text(w, "h3", NULL, "Peak acceleration per harmonic (g)");
+    static const char *const xyz[3] = {"x", "y", "z"};
+    table_head(w, st, st->nstations ? "seat / station" : "seat", "harmonic (Hz)", xyz);
     rq_page_open(w, "tbody", NULL);
     for (size_t s = 0; s < st->nseats + st->nstations; s++) {
         int station = s >= st->nseats;
@@ -91,28 +97,8 @@ static void html_criteria(rq_svg *w, const rep *R)
     char b[160];
     snprintf(b, sizeof b, "Criteria: %s", st->crit->name);
     rq_page_text(w, "h3", NULL, b);
-    rq_page_open(w, "table", NULL);
-    rq_page_open(w, "thead", NULL);
-    rq_page_open(w, "tr", NULL);
-    rq_page_text(w, "th", NULL, "seat / station");
-    rq_page_text(w, "th", NULL, "class");
-    for (size_t c = 0; c < st->nconf; c++) {
-        rq_svg_open(w, "th");
-        rq_svg_attr(w, "colspan", "3");
-        rq_svg_text(w, st->conf[c].name);
-        rq_svg_close(w);
-    }
-    rq_svg_close(w);
-    rq_page_open(w, "tr", NULL);
-    rq_page_text(w, "th", NULL, "");
-    rq_page_text(w, "th", NULL, "");
-    for (size_t c = 0; c < st->nconf; c++) {
-        rq_page_text(w, "th", NULL, "index");
-        rq_page_text(w, "th", NULL, "worst ratio (axis, harmonic)");
-        rq_page_text(w, "th", NULL, "");
-    }
-    rq_svg_close(w);
-    rq_svg_close(w);
+    static const char *const cols[3] = {"index", "worst ratio (axis, harmonic)", ""};
+    table_head(w, st, "seat / station", "class", cols);
     rq_page_open(w, "tbody", NULL);
     static const int all[3] = {1, 1, 1};
     for (size_t s = 0; s < st->nseats + st->nstations; s++) {
