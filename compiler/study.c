@@ -496,9 +496,14 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
             continue;
         }
         c->dev = rq_calloc(n + 1, sizeof *c->dev);
-        if (!c->dev) return nomem(s);
+        c->act = rq_calloc(n + 1, sizeof *c->act);
+        if (!c->dev || !c->act) return nomem(s);
         for (size_t k = 0; k < n; k++) {
             const rq_node *dn = list[k];
+            if (rq_device_is_active(dn)) { /* devicec.c */
+                if (rq_device_active(s, sd, dn, st, &c->act[c->nact++]) != 0) bad++;
+                continue;
+            }
             const rq_node *nm = rq_map_get(dn, "name");
             rq_rt_attach *a = &c->dev[c->ndev];
             if (compile_ref(s, dn, sd->scope, &a->net) != 0) {

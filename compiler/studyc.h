@@ -35,6 +35,13 @@ double rq_plant_highest_mode_hz(const rq_plant *p);
  * retained mode.  No-op for other plants. */
 void rq_plant_check_truncation(rq_session *s, const rq_doc *doc, const rq_rt_study *st, rq_span loads_at);
 
+/* Active devices (devicec.c, issue 23): whether a configuration's device
+ * entry dn is one (sensors, actuators, or a statespace/transfer/zpk/frf/hoc
+ * form), and its compilation into a (0, or -1 with errors on s; a is
+ * freed by the caller with rq_active_free either way). */
+int rq_device_is_active(const rq_node *dn);
+int rq_device_active(rq_session *s, const rq_doc *sd, const rq_node *dn, const rq_rt_study *st, rq_rt_active *a);
+
 /* Elaborate a resolved study document (study.c). */
 rq_status rq_study_elaborate(rq_session *s, const rq_doc *doc, rq_rt_study **out);
 

@@ -40,6 +40,7 @@ void rq_interface_free(rq_interface *ifc)
     rq_free(ifc->P);
     rq_free(ifc->Pout);
     rq_free(ifc->pidx);
+    rq_free(ifc->oidx);
     rq_free(ifc->L);
     rq_free(ifc->S);
     rq_free(ifc->sidx);
@@ -67,7 +68,42 @@ static size_t count_ports(const rq_rt_study *st)
     for (size_t c = 0; c < st->nconf; c++)
         for (size_t d = 0; d < st->conf[c].ndev; d++) n += st->conf[c].dev[d].nports;
     for (size_t s = 0; s < st->nseats; s++) n += st->seat[s].empty.at.nports + st->seat[s].occupied.at.nports;
+    for (size_t c = 0; c < st->nconf; c++)
+        for (size_t d = 0; d < st->conf[c].nact; d++) n += st->conf[c].act[d].na + st->conf[c].act[d].ns;
     return n;
+}
+
+/* The active devices' channels (issue 23), after every passive one so that
+ * a study without them keeps its interface: each actuator input not yet in
+ * P (with its port's output when it is a port), then each sensor output
+ * not yet among P's outputs (an output-only channel). */
+static void add_active(rq_interface *ifc, const rq_rt_study *st)
+{
+    const rq_plant *pl = st->plant;
+    for (size_t c = 0; c < st->nconf; c++)
+        for (size_t d = 0; d < st->conf[c].nact; d++) {
+            const rq_rt_active *a = &st->conf[c].act[d];
+            for (size_t k = 0; k < a->na; k++) {
+                size_t in = a->act[k], out = 0;
+                if (ifc->pidx[in] >= 0) continue;
+                long port = rq_plant_find_port(pl, pl->in_name[in], &out);
+                ifc->pidx[in] = (long)ifc->nP;
+                ifc->Pout[ifc->nP] = port >= 0 && ifc->oidx[out] < 0 ? out : RQ_IFC_NONE;
+                if (ifc->Pout[ifc->nP] != RQ_IFC_NONE) ifc->oidx[out] = (long)ifc->nP;
+                ifc->P[ifc->nP++] = in;
+            }
+        }
+    for (size_t c = 0; c < st->nconf; c++)
+        for (size_t d = 0; d < st->conf[c].nact; d++) {
+            const rq_rt_active *a = &st->conf[c].act[d];
+            for (size_t k = 0; k < a->ns; k++) {
+                size_t o = a->sens[k];
+                if (ifc->oidx[o] >= 0) continue;
+                ifc->oidx[o] = (long)ifc->nP;
+                ifc->Pout[ifc->nP] = o;
+                ifc->P[ifc->nP++] = RQ_IFC_NONE;
+            }
+        }
 }
 
 rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **out, char *err, size_t errlen)
@@ -85,9 +121,10 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     ifc->L = rq_malloc_array(maxl, sizeof *ifc->L);
     ifc->S = rq_malloc_array(maxs, sizeof *ifc->S);
     ifc->sidx = rq_malloc_array(pl->p + 1, sizeof *ifc->sidx);
-    if (!ifc->P || !ifc->Pout || !ifc->pidx || !ifc->L || !ifc->S || !ifc->sidx) goto fail;
+    ifc->oidx = rq_malloc_array(pl->p + 1, sizeof *ifc->oidx);
+    if (!ifc->P || !ifc->Pout || !ifc->pidx || !ifc->L || !ifc->S || !ifc->sidx || !ifc->oidx) goto fail;
     for (size_t i = 0; i < pl->m; i++) ifc->pidx[i] = -1;
-    for (size_t i = 0; i < pl->p; i++) ifc->sidx[i] = -1;
+    for (size_t i = 0; i < pl->p; i++) ifc->sidx[i] = ifc->oidx[i] = -1;
     for (size_t c = 0; c < st->nconf; c++)
         for (size_t d = 0; d < st->conf[c].ndev; d++) add_P(ifc, &st->conf[c].dev[d]);
     for (size_t s = 0; s < st->nseats; s++) {
@@ -101,6 +138,9 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
             }
         }
     }
+    for (size_t i = 0; i < ifc->nP; i++)
+        if (ifc->oidx[ifc->Pout[i]] < 0) ifc->oidx[ifc->Pout[i]] = (long)i;
+    add_active(ifc, st);
     for (size_t k = 0; k < st->nstations; k++)
         for (int a = 0; a < 3; a++) {
             long o = st->station[k].out[a];
@@ -128,7 +168,10 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
         rq_free(omega);
         goto fail;
     }
-    for (size_t i = 0; i < ifc->nP; i++) rows[i] = ifc->Pout[i], cols[i] = ifc->P[i];
+    /* a one-sided channel's missing side is computed for channel 0 and
+     * zeroed below */
+    for (size_t i = 0; i < ifc->nP; i++)
+        rows[i] = ifc->Pout[i] == RQ_IFC_NONE ? 0 : ifc->Pout[i], cols[i] = ifc->P[i] == RQ_IFC_NONE ? 0 : ifc->P[i];
     for (size_t i = 0; i < ifc->nS; i++) rows[ifc->nP + i] = ifc->S[i];
     for (size_t j = 0; j < ifc->nL; j++) cols[ifc->nP + j] = ifc->L[j];
     for (size_t h = 0; h < st->nh; h++) {
@@ -143,6 +186,14 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     rq_free(rows);
     rq_free(cols);
     rq_free(omega);
+    for (size_t h = 0; rc == RQ_OK && h < st->nh; h++)
+        for (size_t i = 0; i < ifc->nP; i++) {
+            rq_cplx *G = ifc->G + h * nr * ncol;
+            if (ifc->Pout[i] == RQ_IFC_NONE)
+                for (size_t j = 0; j < ncol; j++) G[i + j * nr] = 0;
+            if (ifc->P[i] == RQ_IFC_NONE)
+                for (size_t j = 0; j < nr; j++) G[j + i * nr] = 0;
+        }
     if (rc != RQ_OK) {
         if (rc == RQ_ERR_NUMERIC)
             snprintf(err, errlen, "the plant's frequency response is singular at %.6g Hz (a pole of the plant)",
@@ -182,8 +233,158 @@ static size_t max_outputs(const rq_rt_study *st)
     return m;
 }
 
+size_t rq_conf_hoc_count(const rq_rt_study *st, size_t conf)
+{
+    size_t n = 0;
+    for (size_t d = 0; d < st->conf[conf].nact; d++)
+        if (st->conf[conf].act[d].kind == RQ_DEV_HOC) n += st->conf[conf].act[d].na;
+    return n;
+}
+
+/* ---- harmonic optimal control -------------------------------------------------
+ *
+ * The steady state of adaptive AVC (issue 23; docs/theory.md): at each
+ * harmonic, with the coupled system of everything else attached factored
+ * (S = I + H Z), the interface motion is u = u0 + U f with u0 = S^-1 H_PL
+ * f_L and U = S^-1 H_PA the coupled receptance of the actuator forces f
+ * (applied to the plant).  The sensors read a = a0 + T f, a_j = (j w)^o_j
+ * u_j; the forces minimise sum_j w_j |a_j|^2 + sum_k beta_k |f_k|^2:
+ *     (T^H W T + B) f = -T^H W a0      (the T-matrix solution).
+ * Several such devices of one configuration are optimised together. */
+typedef struct hoc_work {
+    size_t nA, nSn;     /* actuators, sensors of every HOC device */
+    size_t *ach, *sch;  /* their interface positions */
+    int *sord;
+    double *wt, *beta;
+    rq_cplx *U, *T, *M, *a0, *K; /* nP x nA, nSn x nA, nA x nA, nSn; K: one device's gain */
+} hoc_work;
+
+static void hoc_free(hoc_work *w)
+{
+    rq_free(w->ach);
+    rq_free(w->sch);
+    rq_free(w->sord);
+    rq_free(w->wt);
+    rq_free(w->beta);
+    rq_free(w->U);
+    rq_free(w->T);
+    rq_free(w->M);
+    rq_free(w->a0);
+    rq_free(w->K);
+}
+
+static rq_status hoc_init(hoc_work *w, const rq_rt_study *st, size_t conf, size_t nP, size_t nS)
+{
+    memset(w, 0, sizeof *w);
+    size_t mk = 1;
+    (void)nS;
+    for (size_t d = 0; d < st->conf[conf].nact; d++) {
+        const rq_rt_active *a = &st->conf[conf].act[d];
+        if (a->na * a->ns > mk) mk = a->na * a->ns;
+        if (a->kind != RQ_DEV_HOC) continue;
+        w->nA += a->na;
+        w->nSn += a->ns;
+    }
+    size_t nA = w->nA, nSn = w->nSn;
+    w->K = rq_malloc_array(mk, sizeof *w->K);
+    w->ach = rq_malloc_array(nA + 1, sizeof *w->ach);
+    w->sch = rq_malloc_array(nSn + 1, sizeof *w->sch);
+    w->sord = rq_malloc_array(nSn + 1, sizeof *w->sord);
+    w->wt = rq_malloc_array(nSn + 1, sizeof *w->wt);
+    w->beta = rq_malloc_array(nA + 1, sizeof *w->beta);
+    w->U = rq_malloc_array(nP * nA + 1, sizeof *w->U);
+    w->T = rq_malloc_array(nSn * nA + 1, sizeof *w->T);
+    w->M = rq_malloc_array(nA * nA + 1, sizeof *w->M);
+    w->a0 = rq_malloc_array(nSn + nA + 1, sizeof *w->a0);
+    if (!w->K || !w->ach || !w->sch || !w->sord || !w->wt || !w->beta || !w->U || !w->T || !w->M || !w->a0)
+        return RQ_ERR_NOMEM;
+    return RQ_OK;
+}
+
+/* Fill the channel lists once the interface is known. */
+static void hoc_channels(hoc_work *w, const rq_rt_study *st, const rq_interface *ifc, size_t conf)
+{
+    size_t ka = 0, ks = 0;
+    for (size_t d = 0; d < st->conf[conf].nact; d++) {
+        const rq_rt_active *a = &st->conf[conf].act[d];
+        if (a->kind != RQ_DEV_HOC) continue;
+        for (size_t k = 0; k < a->na; k++) {
+            w->ach[ka] = (size_t)ifc->pidx[a->act[k]];
+            w->beta[ka++] = a->effort;
+        }
+        for (size_t k = 0; k < a->ns; k++) {
+            w->sch[ks] = (size_t)ifc->oidx[a->sens[k]];
+            w->sord[ks] = a->sorder[k];
+            w->wt[ks++] = a->w[k];
+        }
+    }
+}
+
+/* The forces f (nA) minimising sum_j w_j |a0_j + (T f)_j|^2 + sum_k beta_k
+ * |f_k|^2 from w->T and w->a0, by the normal equations. */
+static rq_status hoc_ls(hoc_work *w, const rq_rt_study *st, size_t conf, size_t h, rq_cplx *f, char *err,
+                        size_t errlen)
+{
+    size_t nA = w->nA, nSn = w->nSn;
+    for (size_t k = 0; k < nA; k++) {
+        rq_cplx r = 0;
+        for (size_t j = 0; j < nSn; j++) r += conj(w->T[j + k * nSn]) * w->wt[j] * w->a0[j];
+        f[k] = -r;
+        for (size_t l = 0; l < nA; l++) {
+            rq_cplx m = 0;
+            for (size_t j = 0; j < nSn; j++) m += conj(w->T[j + k * nSn]) * w->wt[j] * w->T[j + l * nSn];
+            w->M[k + l * nA] = m + (k == l ? w->beta[k] : 0);
+        }
+    }
+    rq_zlu lm = {0};
+    rq_la_err le = rq_zlu_factor(&lm, nA, w->M, nA);
+    if (le == RQ_LA_NOMEM) return RQ_ERR_NOMEM;
+    if (le != RQ_LA_OK || !(lm.rcond > RQ_LA_RCOND_MIN) || rq_zlu_solve(&lm, 1, f, nA) != RQ_LA_OK) {
+        rq_coupled_singular(err, errlen, "harmonic optimal control's normal matrix T^H W T + beta I", st, conf, h,
+                            lm.rcond);
+        rq_zlu_free(&lm);
+        return RQ_ERR_NUMERIC;
+    }
+    rq_zlu_free(&lm);
+    return RQ_OK;
+}
+
+/* u and ys (the loads through the plant, u already S^-1-solved) become the
+ * response with the optimal forces; the forces go to out->hoc_f. */
+static rq_status hoc_solve(const rq_rt_study *st, const rq_interface *ifc, size_t conf, size_t h, double omega,
+                           const rq_zlu *lu, rq_cplx *u, rq_cplx *ys, hoc_work *w, rq_cplx *hoc_f, char *err,
+                           size_t errlen)
+{
+    size_t nP = ifc->nP, nS = ifc->nS, nr = nP + nS, nA = w->nA, nSn = w->nSn;
+    const rq_cplx *G = ifc->G + h * nr * (nP + ifc->nL);
+    hoc_channels(w, st, ifc, conf);
+    for (size_t k = 0; k < nA; k++)
+        for (size_t i = 0; i < nP; i++) w->U[i + k * nP] = G[i + w->ach[k] * nr];
+    if (rq_zlu_solve(lu, nA, w->U, nP) != RQ_LA_OK) return RQ_ERR_NUMERIC;
+    for (size_t j = 0; j < nSn; j++) {
+        rq_cplx g = rq_jw_pow(omega, w->sord[j]);
+        w->a0[j] = g * u[w->sch[j]];
+        for (size_t k = 0; k < nA; k++) w->T[j + k * nSn] = g * w->U[w->sch[j] + k * nP];
+    }
+    rq_cplx *f = w->a0 + nSn;
+    rq_status rc = hoc_ls(w, st, conf, h, f, err, errlen);
+    if (rc != RQ_OK) return rc;
+    for (size_t k = 0; k < nA; k++) {
+        for (size_t i = 0; i < nP; i++) u[i] += w->U[i + k * nP] * f[k];
+        for (size_t i = 0; i < nS; i++) ys[i] += G[nP + i + w->ach[k] * nr] * f[k];
+        if (hoc_f) hoc_f[k + nA * h] = f[k];
+    }
+    return RQ_OK;
+}
+
 rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t conf, const unsigned char *occ,
                           rq_eval_out *out, char *err, size_t errlen)
+{
+    return rq_eval_coupled_hoc(st, ifc, conf, occ, out, NULL, err, errlen);
+}
+
+rq_status rq_eval_coupled_hoc(const rq_rt_study *st, const rq_interface *ifc, size_t conf,
+                              const unsigned char *occ, rq_eval_out *out, rq_cplx *hoc_f, char *err, size_t errlen)
 {
     size_t nP = ifc->nP, nS = ifc->nS, nr = nP + nS;
     size_t mp = max_ports(st, conf), mo = max_outputs(st);
@@ -193,8 +394,10 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
     rq_cplx *Zu = rq_malloc_array(nP + 1, sizeof *Zu), *work = rq_malloc_array(mp * mp + mp + 1, sizeof *work);
     rq_cplx *y = rq_malloc_array(mo + 1, sizeof *y);
     rq_zlu lu = {0};
+    hoc_work hw;
     out->rcond_min = 1;
     out->rcond_h = 0;
+    if (hoc_init(&hw, st, conf, nP, nS) != RQ_OK) goto done;
     if (!Z || !S || !u || !ys || !Zu || !work || !y) goto done;
     for (size_t h = 0; h < st->nh; h++) {
         double omega = 2 * M_PI * st->h[h].f_hz;
@@ -207,6 +410,10 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
             const rq_rt_seatnet *sn = rq_seat_net(&st->seat[s], occ[s]);
             if ((rc = rq_interface_scatter(ifc, &sn->at, omega, Z, nP, work, err, errlen)) != RQ_OK) goto done;
         }
+        for (size_t d = 0; d < st->conf[conf].nact; d++)
+            if ((rc = rq_interface_scatter_active(ifc, &st->conf[conf].act[d], omega, Z, nP, hw.K, err, errlen)) !=
+                RQ_OK)
+                goto done;
         rq_interface_loads(ifc, h, u, ys);
         rc = rq_interface_factor(st, ifc, conf, h, Z, S, &lu, err, errlen);
         if (rc == RQ_ERR_NOMEM) goto done;
@@ -219,6 +426,7 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
             rc = RQ_ERR_NUMERIC;
             goto done;
         }
+        if (hw.nA && (rc = hoc_solve(st, ifc, conf, h, omega, &lu, u, ys, &hw, hoc_f, err, errlen)) != RQ_OK) goto done;
         rq_zlu_free(&lu);
         /* y_S = y0 - H_SP (Z u) */
         rq_la_zgemm('N', 'N', nP, 1, nP, 1.0, Z, nP, u, nP, 0.0, Zu, nP);
@@ -255,6 +463,7 @@ done:
     rq_free(Zu);
     rq_free(work);
     rq_free(y);
+    hoc_free(&hw);
     return rc;
 }
 
@@ -280,6 +489,14 @@ typedef struct mono {
     rq_cplx *E, *Bin, *Cout; /* rq_plant_dynamic's blocks */
     rq_cplx *A, *b;          /* N x N and the right-hand side, then z */
     rq_cplx *T;              /* network inputs as functions of z, nu x n */
+    /* active devices (issue 23): their states from aoff[d]; their
+     * actuators' plant columns after the ports' (nacol), their sensors'
+     * plant rows after the seats' and stations' (from srow) */
+    size_t nact, nacol, srow;
+    size_t *aoff;
+    rq_cplx *K;              /* one device's D, or an FRF device's K(jw) */
+    hoc_work hw;             /* harmonic optimal control (nA actuators) */
+    rq_cplx *X;              /* N x (1 + nA): the loads' and unit forces' solutions */
 } mono;
 
 static void mono_free(mono *m)
@@ -293,6 +510,10 @@ static void mono_free(mono *m)
     rq_free(m->A);
     rq_free(m->b);
     rq_free(m->T);
+    rq_free(m->aoff);
+    rq_free(m->K);
+    rq_free(m->X);
+    hoc_free(&m->hw);
 }
 
 /* The layout and the workspaces of configuration conf at occupancy occ;
@@ -318,11 +539,26 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
         nrow += nets[k].a->nports;
         if (nets[k].ss.nu > maxu) maxu = nets[k].ss.nu;
     }
-    size_t nloads = 0;
+    size_t nloads = 0, nsens = 0, nact = 0, mk = 1;
     for (size_t h = 0; h < st->nh; h++) nloads += st->h[h].nf;
-    m->rows = rq_malloc_array(nrow + 2 * st->nseats + 3 * st->nstations + 1, sizeof *m->rows);
-    m->cols = rq_malloc_array(nrow + nloads + 1, sizeof *m->cols);
-    if (!m->rows || !m->cols) return RQ_ERR_NOMEM;
+    const rq_rt_config *cf = &st->conf[conf];
+    m->nact = cf->nact;
+    m->aoff = rq_malloc_array(cf->nact + 1, sizeof *m->aoff);
+    if (!m->aoff) return RQ_ERR_NOMEM;
+    for (size_t d = 0; d < cf->nact; d++) {
+        const rq_rt_active *a = &cf->act[d];
+        m->aoff[d] = m->N;
+        if (a->kind == RQ_DEV_SS) m->N += a->nx;
+        nsens += a->ns;
+        nact += a->na;
+        if (a->ns > maxu) maxu = a->ns;
+        if (a->na * a->ns > mk) mk = a->na * a->ns;
+    }
+    m->nacol = nact;
+    m->rows = rq_malloc_array(nrow + 2 * st->nseats + 3 * st->nstations + nsens + 1, sizeof *m->rows);
+    m->cols = rq_malloc_array(nrow + nact + nloads + 1, sizeof *m->cols);
+    m->K = rq_malloc_array(mk, sizeof *m->K);
+    if (!m->rows || !m->cols || !m->K || hoc_init(&m->hw, st, conf, 1, 0) != RQ_OK) return RQ_ERR_NOMEM;
     for (size_t k = 0; k < m->nnet; k++)
         for (size_t p = 0; p < nets[k].a->nports; p++) {
             m->rows[ncol] = nets[k].a->pout[p];
@@ -335,16 +571,22 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
     for (size_t k = 0; k < st->nstations; k++)
         for (int a = 0; a < 3; a++)
             if (st->station[k].out[a] >= 0) m->rows[nrow++] = (size_t)st->station[k].out[a];
+    m->srow = nrow;
+    for (size_t d = 0; d < cf->nact; d++) {
+        for (size_t k = 0; k < cf->act[d].ns; k++) m->rows[nrow++] = cf->act[d].sens[k];
+        for (size_t k = 0; k < cf->act[d].na; k++) m->cols[ncol + m->nacol - nact] = cf->act[d].act[k], nact--;
+    }
     m->nrow = nrow;
     m->nports = ncol;
     size_t n = m->n, N = m->N;
     m->E = rq_malloc_array(n * n + 1, sizeof *m->E);
-    m->Bin = rq_malloc((n * (m->nports + nloads) + 1) * sizeof *m->Bin);
+    m->Bin = rq_malloc((n * (m->nports + m->nacol + nloads) + 1) * sizeof *m->Bin);
+    m->X = rq_malloc_array(N * (1 + m->hw.nA) + 1, sizeof *m->X);
     m->Cout = rq_malloc_array(nrow * n + 1, sizeof *m->Cout);
     m->A = rq_malloc_array(N * N + 1, sizeof *m->A);
     m->b = rq_malloc_array(N + 1, sizeof *m->b);
     m->T = rq_malloc_array(maxu * n + 1, sizeof *m->T);
-    if (!m->E || !m->Bin || !m->Cout || !m->A || !m->b || !m->T) return RQ_ERR_NOMEM;
+    if (!m->E || !m->Bin || !m->Cout || !m->A || !m->b || !m->T || !m->X) return RQ_ERR_NOMEM;
     return RQ_OK;
 }
 
@@ -390,11 +632,59 @@ static void mono_couple(mono *m, size_t k, size_t pbase, double omega)
         }
 }
 
-/* A and b of harmonic h: E(jw) of the plant, the loads, every network. */
-static void mono_assemble(mono *m, size_t h, double omega)
+/* Active device d (actuators from plant column abase, sensors from plant
+ * row sbase) into A: w = (jw)^o Cout_S z, F = C x_d + D w fed back as -F
+ * on the actuators' inputs, (jw I - A_d) x_d - B_d w = 0.  A table device
+ * is its K(jw) as D with no states. */
+static rq_status mono_couple_active(mono *m, size_t d, size_t abase, size_t sbase, double omega, char *err,
+                                    size_t errlen)
 {
+    const rq_rt_active *a = &m->st->conf[m->conf].act[d];
+    size_t n = m->n, N = m->N, nrow = m->nrow, ns = a->ns, na = a->na, off = m->aoff[d];
+    size_t nx = a->kind == RQ_DEV_SS ? a->nx : 0;
+    rq_cplx *A = m->A, *T = m->T, *K = m->K;
+    if (a->kind == RQ_DEV_FRF) {
+        rq_status rc = rq_active_gain(a, omega, K, err, errlen);
+        if (rc != RQ_OK) return rc;
+    } else {
+        for (size_t k = 0; k < na * ns; k++) K[k] = a->D ? a->D[k] : 0;
+    }
+    for (size_t q = 0; q < ns; q++) {
+        rq_cplx g = rq_jw_pow(omega, a->sorder[q]);
+        for (size_t j = 0; j < n; j++) T[q + j * ns] = g * m->Cout[sbase + q + j * nrow];
+    }
+    for (size_t p = 0; p < na; p++) {
+        const rq_cplx *bcol = m->Bin + (abase + p) * n;
+        for (size_t j = 0; j < n; j++) {
+            rq_cplx dt = 0;
+            for (size_t q = 0; q < ns; q++) dt += K[p + q * na] * T[q + j * ns];
+            if (dt != 0)
+                for (size_t i = 0; i < n; i++) A[i + j * N] += bcol[i] * dt;
+        }
+        for (size_t j = 0; j < nx; j++) {
+            double c = a->C[p + j * na];
+            if (c != 0)
+                for (size_t i = 0; i < n; i++) A[i + (off + j) * N] += bcol[i] * c;
+        }
+    }
+    for (size_t j = 0; j < nx; j++)
+        for (size_t i = 0; i < nx; i++) A[off + i + (off + j) * N] = (i == j ? I * omega : 0) - a->A[i + j * nx];
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < nx; i++) {
+            rq_cplx acc = 0;
+            for (size_t q = 0; q < ns; q++) acc += a->B[i + q * nx] * T[q + j * ns];
+            A[off + i + j * N] = -acc;
+        }
+    return RQ_OK;
+}
+
+/* A and b of harmonic h: E(jw) of the plant, the loads, every network and
+ * active device. */
+static rq_status mono_assemble(mono *m, size_t h, double omega, char *err, size_t errlen)
+{
+    rq_status rc;
     const rq_rt_study *st = m->st;
-    size_t n = m->n, N = m->N, nc = m->nports;
+    size_t n = m->n, N = m->N, nc = m->nports + m->nacol, nl0 = nc;
     for (size_t k = 0; k < st->h[h].nf; k++) m->cols[nc++] = st->h[h].in[k];
     rq_plant_dynamic(st->plant, omega, m->nrow, m->rows, nc, m->cols, m->E, m->Bin, m->Cout);
     memset(m->A, 0, N * N * sizeof *m->A);
@@ -402,12 +692,21 @@ static void mono_assemble(mono *m, size_t h, double omega)
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++) m->A[i + j * N] = m->E[i + j * n];
     for (size_t k = 0; k < st->h[h].nf; k++)
-        for (size_t i = 0; i < n; i++) m->b[i] += m->Bin[i + (m->nports + k) * n] * st->h[h].amp[k];
+        for (size_t i = 0; i < n; i++) m->b[i] += m->Bin[i + (nl0 + k) * n] * st->h[h].amp[k];
     size_t pbase = 0;
     for (size_t k = 0; k < m->nnet; k++) {
         mono_couple(m, k, pbase, omega);
         pbase += m->nets[k].a->nports;
     }
+    size_t abase = m->nports, sbase = m->srow;
+    for (size_t d = 0; d < m->nact; d++) {
+        const rq_rt_active *a = &st->conf[m->conf].act[d];
+        if (a->kind != RQ_DEV_HOC && (rc = mono_couple_active(m, d, abase, sbase, omega, err, errlen)) != RQ_OK)
+            return rc;
+        abase += a->na;
+        sbase += a->ns;
+    }
+    return RQ_OK;
 }
 
 /* Every seat's floor x, y and rating-point acceleration at harmonic h from
@@ -458,8 +757,65 @@ static void mono_outputs(const mono *m, size_t h, double omega, rq_eval_out *out
         }
 }
 
+/* Harmonic optimal control on the monolithic system: z = z0 + Z_A f with
+ * Z_A the solutions for unit forces at the HOC actuators (their columns of
+ * Bin), the sensors read from their Cout rows; the same least squares as
+ * the interface path (hoc_ls). */
+static rq_status mono_hoc(mono *m, const rq_zlu *lu, size_t h, double omega, rq_cplx *hoc_f, char *err,
+                          size_t errlen)
+{
+    const rq_rt_config *cf = &m->st->conf[m->conf];
+    size_t n = m->n, N = m->N, nA = m->hw.nA, nSn = m->hw.nSn, nrow = m->nrow;
+    size_t abase = m->nports, sbase = m->srow, ka = 0, ks = 0;
+    for (size_t d = 0; d < cf->nact; d++) {
+        const rq_rt_active *a = &cf->act[d];
+        if (a->kind == RQ_DEV_HOC) {
+            for (size_t k = 0; k < a->na; k++, ka++) {
+                rq_cplx *x = m->X + (1 + ka) * N;
+                memset(x, 0, N * sizeof *x);
+                for (size_t i = 0; i < n; i++) x[i] = m->Bin[i + (abase + k) * n];
+                m->hw.beta[ka] = a->effort;
+            }
+            for (size_t k = 0; k < a->ns; k++, ks++) {
+                m->hw.sch[ks] = sbase + k;
+                m->hw.sord[ks] = a->sorder[k];
+                m->hw.wt[ks] = a->w[k];
+            }
+        }
+        abase += a->na;
+        sbase += a->ns;
+    }
+    if (rq_zlu_solve(lu, nA, m->X + N, N) != RQ_LA_OK) return RQ_ERR_NUMERIC;
+    for (size_t j = 0; j < nSn; j++) {
+        rq_cplx g = rq_jw_pow(omega, m->hw.sord[j]);
+        const rq_cplx *c = m->Cout + m->hw.sch[j];
+        rq_cplx a0 = 0;
+        for (size_t i = 0; i < n; i++) a0 += c[i * nrow] * m->b[i];
+        m->hw.a0[j] = g * a0;
+        for (size_t k = 0; k < nA; k++) {
+            rq_cplx t = 0;
+            for (size_t i = 0; i < n; i++) t += c[i * nrow] * m->X[i + (1 + k) * N];
+            m->hw.T[j + k * nSn] = g * t;
+        }
+    }
+    rq_cplx *f = m->hw.a0 + nSn;
+    rq_status rc = hoc_ls(&m->hw, m->st, m->conf, h, f, err, errlen);
+    if (rc != RQ_OK) return rc;
+    for (size_t k = 0; k < nA; k++) {
+        for (size_t i = 0; i < N; i++) m->b[i] += m->X[i + (1 + k) * N] * f[k];
+        if (hoc_f) hoc_f[k + nA * h] = f[k];
+    }
+    return RQ_OK;
+}
+
 rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned char *occ, rq_eval_out *out,
                              char *err, size_t errlen)
+{
+    return rq_eval_monolithic_hoc(st, conf, occ, out, NULL, err, errlen);
+}
+
+rq_status rq_eval_monolithic_hoc(const rq_rt_study *st, size_t conf, const unsigned char *occ, rq_eval_out *out,
+                                 rq_cplx *hoc_f, char *err, size_t errlen)
 {
     mono m;
     rq_zlu lu = {0};
@@ -468,7 +824,7 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
     rq_status rc = mono_init(&m, st, conf, occ);
     for (size_t h = 0; rc == RQ_OK && h < st->nh; h++) {
         double omega = 2 * M_PI * st->h[h].f_hz;
-        mono_assemble(&m, h, omega);
+        if ((rc = mono_assemble(&m, h, omega, err, errlen)) != RQ_OK) break;
         rq_la_err le = rq_zlu_factor(&lu, m.N, m.A, m.N);
         if (le == RQ_LA_NOMEM) {
             rc = RQ_ERR_NOMEM;
@@ -485,6 +841,7 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
             rc = RQ_ERR_NUMERIC;
             break;
         }
+        if (m.hw.nA && (rc = mono_hoc(&m, &lu, h, omega, hoc_f, err, errlen)) != RQ_OK) break;
         rq_zlu_free(&lu);
         mono_outputs(&m, h, omega, out);
     }

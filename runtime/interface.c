@@ -53,6 +53,18 @@ rq_status rq_interface_scatter(const rq_interface *ifc, const rq_rt_attach *a, d
     return RQ_OK;
 }
 
+rq_status rq_interface_scatter_active(const rq_interface *ifc, const rq_rt_active *d, double omega, rq_cplx *Z,
+                                      size_t ldz, rq_cplx *work, char *err, size_t errlen)
+{
+    if (d->kind == RQ_DEV_HOC) return RQ_OK;
+    rq_status s = rq_active_dynstiff(d, omega, work, err, errlen);
+    if (s != RQ_OK) return s;
+    for (size_t j = 0; j < d->ns; j++)
+        for (size_t i = 0; i < d->na; i++)
+            Z[(size_t)ifc->pidx[d->act[i]] + (size_t)ifc->oidx[d->sens[j]] * ldz] += work[i + j * d->na];
+    return RQ_OK;
+}
+
 void rq_interface_loads(const rq_interface *ifc, size_t h, rq_cplx *u0, rq_cplx *y0)
 {
     size_t nP = ifc->nP, nr = nP + ifc->nS;

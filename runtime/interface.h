@@ -38,6 +38,14 @@ rq_status rq_interface_dynstiff(const rq_rt_attach *a, double omega, rq_cplx *Z,
 rq_status rq_interface_scatter(const rq_interface *ifc, const rq_rt_attach *a, double omega, rq_cplx *Z,
                                size_t ldz, rq_cplx *work, char *err, size_t errlen);
 
+/* Z += active device d's K(j omega) (times (j omega)^order per sensor)
+ * scattered onto the interface: rows at its actuators' input channels,
+ * columns at its sensors' output channels (issue 23: not co-located, not
+ * square).  work holds na * ns values.  Errors as rq_active_gain; a
+ * harmonic-optimal-control device adds nothing. */
+rq_status rq_interface_scatter_active(const rq_interface *ifc, const rq_rt_active *d, double omega, rq_cplx *Z,
+                                      size_t ldz, rq_cplx *work, char *err, size_t errlen);
+
 /* The loads of harmonic h through the plant alone: u0 = H_PL f (nP values)
  * and y0 = H_SL f (nS values). */
 void rq_interface_loads(const rq_interface *ifc, size_t h, rq_cplx *u0, rq_cplx *y0);

@@ -117,6 +117,8 @@ void rq_rt_study_free(rq_rt_study *st)
         rq_free(st->conf[c].name);
         for (size_t d = 0; d < st->conf[c].ndev; d++) attach_free(&st->conf[c].dev[d]);
         rq_free(st->conf[c].dev);
+        for (size_t d = 0; d < st->conf[c].nact; d++) rq_active_free(&st->conf[c].act[d]);
+        rq_free(st->conf[c].act);
     }
     rq_free(st->conf);
     rq_free(st->eval_occ);

@@ -11,6 +11,7 @@
 
 #include <stddef.h>
 
+#include "device.h"
 #include "la.h"
 #include "plant.h"
 #include "rideq.h"
@@ -95,6 +96,10 @@ typedef struct rq_rt_config {
     char *name;
     size_t ndev;
     rq_rt_attach *dev; /* owned */
+    /* active devices (runtime/device.h, issue 23): linear systems from
+     * sensor outputs to actuator inputs, and harmonic optimal control */
+    size_t nact;
+    rq_rt_active *act; /* owned */
 } rq_rt_config;
 
 typedef struct rq_rt_rating {
@@ -130,6 +135,10 @@ typedef struct rq_study rq_rt_study;
 
 void rq_rt_study_free(rq_rt_study *st);
 
+/* The harmonic-optimal-control actuators of configuration conf (the sum of
+ * their na). */
+size_t rq_conf_hoc_count(const rq_rt_study *st, size_t conf);
+
 /* Acceleration amplitudes (complex peak, m/s^2) at one seat's rating point
  * for every harmonic: acc[axis + 3*h]. */
 typedef struct rq_seat_response {
@@ -151,11 +160,16 @@ typedef struct rq_eval_out {
  * rows of G are P's outputs then the sensors S, columns P's inputs then the
  * loads L. */
 typedef struct rq_interface rq_interface;
+#define RQ_IFC_NONE ((size_t)-1)
 struct rq_interface {
     size_t nP, nL, nS;
     size_t *P;        /* plant input index of each interface channel */
     size_t *Pout;     /* matching plant output index */
     long *pidx;       /* plant input index -> position in P, or -1 */
+    /* An active device's sensor that is no port output and its actuator that
+     * is no port input are interface channels with one side only: P[i] (or
+     * Pout[i]) is RQ_IFC_NONE and G's column (or row) i is zero. */
+    long *oidx;       /* plant output index -> position in P (Pout), or -1 */
     size_t *L;        /* plant input index of each load */
     size_t *S;        /* plant output index of each sensor */
     long *sidx;       /* plant output index -> position in S, or -1 */
@@ -177,9 +191,18 @@ void rq_interface_free(rq_interface *ifc);
 rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t conf,
                           const unsigned char *occ, rq_eval_out *out, char *err, size_t errlen);
 
+/* rq_eval_coupled that also gives the forces (complex peak, N or N m,
+ * applied to the plant) of the configuration's harmonic-optimal-control
+ * actuators, in device then actuator order: hoc_f[k + nhoc * h] (nhoc =
+ * rq_conf_hoc_count; hoc_f may be NULL). */
+rq_status rq_eval_coupled_hoc(const rq_rt_study *st, const rq_interface *ifc, size_t conf,
+                              const unsigned char *occ, rq_eval_out *out, rq_cplx *hoc_f, char *err, size_t errlen);
+
 /* The same response from one monolithic linear system per harmonic (plant
  * dynamic matrix + every network's state space), for checking. */
 rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned char *occ,
                              rq_eval_out *out, char *err, size_t errlen);
+rq_status rq_eval_monolithic_hoc(const rq_rt_study *st, size_t conf, const unsigned char *occ, rq_eval_out *out,
+                                 rq_cplx *hoc_f, char *err, size_t errlen);
 
 #endif
