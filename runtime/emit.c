@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "atomic.h"
+#include "emit_active.h"
 #include "emit_band.h"
 #include "emit_harmonics.h"
 #include "enumerate.h"
@@ -220,7 +221,9 @@ static int write_json(const rq_results *r, FILE *out)
         rq_jsonw_key(&w, "devices");
         rq_jsonw_arr_begin(&w, 1);
         for (size_t d = 0; d < st->conf[c].ndev; d++) rq_jsonw_str(&w, st->conf[c].dev[d].name);
+        for (size_t d = 0; d < st->conf[c].nact; d++) rq_jsonw_str(&w, st->conf[c].act[d].name);
         rq_jsonw_arr_end(&w);
+        rq_emit_conf_active_json(&w, r, c);
         rq_jsonw_knum(&w, "pi", r->pi[c]);
         rq_emit_conf_band_json(&w, r, c);
         rq_jsonw_knum(&w, "rcond_min", r->conf[c].rcond_min);
@@ -513,6 +516,7 @@ void rq_results_print_table(const rq_results *r, FILE *out)
                     comfort);
         }
         rq_print_conf_band(r, c, out);
+        rq_print_conf_active(r, c, out);
     }
     if (r->overall) print_overall(r, out);
 }

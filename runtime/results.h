@@ -49,6 +49,12 @@ typedef struct rq_conf_result {
     size_t band_worst_pi;
     size_t *band_worst_seat;
     double pi_nominal;            /* PI at the nominal speed (r->pi is the rated one) */
+    /* active devices (issue 23): the closed-loop poles when a controller
+     * closes a loop (NULL otherwise), and the forces of the harmonic
+     * optimal control's nhoc actuators per harmonic, hoc_f[k + nhoc * h] */
+    struct rq_stability *stab;
+    size_t nhoc;
+    rq_cplx *hoc_f;
 } rq_conf_result;
 
 struct rq_results {

@@ -10,6 +10,7 @@
 #include "la_hess.h"
 #include "mem.h"
 #include "results.h"
+#include "stability.h"
 
 rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r, rq_seat_health *hl)
 {
@@ -163,6 +164,8 @@ void rq_results_free(rq_results *r)
         rq_free(r->conf[c].band_seat);
         rq_free(r->conf[c].band_health);
         rq_free(r->conf[c].band_worst_seat);
+        rq_free(r->conf[c].stab);
+        rq_free(r->conf[c].hoc_f);
     }
     rq_free(r->conf);
     rq_free(r->poles);
@@ -217,6 +220,39 @@ done:
     return rc;
 }
 
+/* Active devices of configuration c (issue 23): the closed-loop poles when
+ * a controller closes a loop, refused (RQ_ERR_NUMERIC, naming the device
+ * and the pole) when the loop has an unstable pole beyond the plant's own
+ * (a free helicopter's flight mechanics, which the plant's report states);
+ * the storage of the harmonic optimal control's forces. */
+static rq_status active_prepare(const rq_rt_study *st, size_t c, rq_results *r, char *err, size_t errlen)
+{
+    rq_conf_result *cr = &r->conf[c];
+    if ((cr->nhoc = rq_conf_hoc_count(st, c)) &&
+        !(cr->hoc_f = rq_calloc(cr->nhoc * st->nh + 1, sizeof *cr->hoc_f)))
+        return RQ_ERR_NOMEM;
+    if (!rq_conf_has_loop(st, c)) return RQ_OK;
+    if (!(cr->stab = rq_calloc(1, sizeof *cr->stab))) return RQ_ERR_NOMEM;
+    rq_status rc = rq_closed_loop_poles(st, c, r->occ, cr->stab, err, errlen);
+    if (rc != RQ_OK) return rc;
+    const rq_stability *sb = cr->stab;
+    if (sb->nunstable > r->nunstable) {
+        char devs[256];
+        size_t off = 0;
+        devs[0] = '\0';
+        for (size_t d = 0; d < st->conf[c].nact && off < sizeof devs; d++)
+            if (st->conf[c].act[d].kind == RQ_DEV_SS)
+                off += (size_t)snprintf(devs + off, sizeof devs - off, "%s'%s'", off ? ", " : "", st->conf[c].act[d].name);
+        snprintf(err, errlen,
+                 "configuration '%s': the closed loop with active device %s is unstable: pole %.6g %c %.6gj (%.6g Hz, "
+                 "growing at %.6g 1/s; %zu unstable closed-loop poles, the plant alone has %zu)",
+                 st->conf[c].name, devs, sb->worst_re, '+', sb->worst_im, sb->worst_im / (2 * M_PI), sb->worst_re,
+                 sb->nunstable, r->nunstable);
+        return RQ_ERR_NUMERIC;
+    }
+    return RQ_OK;
+}
+
 rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results **out, char *err, size_t errlen)
 {
     rq_run_options dflt;
@@ -267,8 +303,10 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
             goto fail;
         }
         rq_eval_out eo = {cr->acc, 1.0, 0, cr->sta};
-        rc = o->monolithic ? rq_eval_monolithic(st, c, r->occ, &eo, err, errlen)
-                           : rq_eval_coupled(st, ifc, c, r->occ, &eo, err, errlen);
+        rc = active_prepare(st, c, r, err, errlen); /* closed-loop stability, the forces' storage (issue 23) */
+        if (rc == RQ_OK)
+            rc = o->monolithic ? rq_eval_monolithic_hoc(st, c, r->occ, &eo, cr->hoc_f, err, errlen)
+                               : rq_eval_coupled_hoc(st, ifc, c, r->occ, &eo, cr->hoc_f, err, errlen);
         if (rc == RQ_ERR_NUMERIC && o->keep_partial) {
             if (!(cr->failure = rq_strdup(errlen && err[0] ? err : "numerical failure"))) goto nomem;
             r->nfailed++;
