@@ -140,6 +140,29 @@ done:
     return rc;
 }
 
+/* Z0 += configuration c's active devices (issue 23).  Harmonic optimal
+ * control re-optimises its forces for every occupancy, which the updates
+ * of the overall rating do not carry: refused by name. */
+static rq_status plan_active(plan *p, size_t c, double omega, rq_cplx *Z, char *err, size_t errlen)
+{
+    const rq_rt_config *cf = &p->st->conf[c];
+    for (size_t d = 0; d < cf->nact; d++) {
+        const rq_rt_active *a = &cf->act[d];
+        if (a->kind == RQ_DEV_HOC) {
+            snprintf(err, errlen,
+                     "configuration '%s': the overall rating does not take harmonic optimal control (device '%s')",
+                     cf->name, a->name);
+            return RQ_ERR_NUMERIC;
+        }
+        rq_cplx *K = rq_malloc_array(a->na * a->ns + 1, sizeof *K);
+        if (!K) return RQ_ERR_NOMEM;
+        rq_status rc = rq_interface_scatter_active(p->ifc, a, omega, Z, p->nP, K, err, errlen);
+        rq_free(K);
+        if (rc != RQ_OK) return rc;
+    }
+    return RQ_OK;
+}
+
 /* Z0 of configuration c: its devices, the crew seated, every passenger seat
  * empty (in rq_eval_coupled's order: devices, then seats). */
 static rq_status plan_conf(plan *p, size_t c, rq_cplx *zw, char *err, size_t errlen)
@@ -158,6 +181,7 @@ static rq_status plan_conf(plan *p, size_t c, rq_cplx *zw, char *err, size_t err
             if ((rc = rq_interface_scatter(p->ifc, &rq_seat_net(&st->seat[s], st->seat[s].crew)->at, omega, Z, nP,
                                            zw, err, errlen)) != RQ_OK)
                 return rc;
+        if ((rc = plan_active(p, c, omega, Z, err, errlen)) != RQ_OK) return rc;
     }
     return RQ_OK;
 }

@@ -244,9 +244,9 @@ static rq_status active_prepare(const rq_rt_study *st, size_t c, rq_results *r, 
             if (st->conf[c].act[d].kind == RQ_DEV_SS)
                 off += (size_t)snprintf(devs + off, sizeof devs - off, "%s'%s'", off ? ", " : "", st->conf[c].act[d].name);
         snprintf(err, errlen,
-                 "configuration '%s': the closed loop with active device %s is unstable: pole %.6g %c %.6gj (%.6g Hz, "
+                 "the closed loop with active device %s is unstable: pole %.6g %c %.6gj (%.6g Hz, "
                  "growing at %.6g 1/s; %zu unstable closed-loop poles, the plant alone has %zu)",
-                 st->conf[c].name, devs, sb->worst_re, '+', sb->worst_im, sb->worst_im / (2 * M_PI), sb->worst_re,
+                 devs, sb->worst_re, '+', sb->worst_im, sb->worst_im / (2 * M_PI), sb->worst_re,
                  sb->nunstable, r->nunstable);
         return RQ_ERR_NUMERIC;
     }

@@ -1,0 +1,14 @@
+rideq: 1
+kind: study
+plant: ../../examples/helicopter/plant.yaml
+loads: ../../examples/helicopter/loads.yaml
+seatmap: ../../examples/helicopter/seats.yaml
+configurations:
+  baseline: {}
+  avc:
+    devices:
+      - name: ctl
+        sensors: [CBN1R.z]
+        actuators: [frame_fl.z]
+        transfer: {num: [[[1]]], den: [[[1, 2]]]}
+        zpk: [[{poles: [-2]}]]
