@@ -374,6 +374,21 @@ static int describe_study(ictx *c, inode *root, const rq_doc *doc, const char *p
             const rq_node *d = devs->items[j];
             inode *dv = add(c, da, NULL, I_OBJ);
             add_str(c, dv, "name", text_of(rq_map_get(d, "name")));
+            if (rq_device_is_active(d)) { /* issue 23: the form and the channels */
+                static const char *const forms[] = {"statespace", "transfer", "zpk", "frf", "hoc"};
+                for (size_t f = 0; f < sizeof forms / sizeof *forms; f++)
+                    if (rq_map_get(d, forms[f])) add_str(c, dv, "form", forms[f]);
+                const rq_node *sn = rq_map_get(d, "sensors");
+                inode *sa = add(c, dv, "sensors", I_ARR);
+                for (size_t q = 0; sa && sn && sn->type == RQ_SEQ && q < sn->n; q++) {
+                    const rq_node *it = sn->items[q];
+                    const rq_node *qn = it->type == RQ_MAP ? rq_map_get(it, "quantity") : NULL;
+                    const char *ch = text_of(it->type == RQ_MAP ? rq_map_get(it, "channel") : it);
+                    add_str(c, sa, NULL, rq_sprintf(c->s, "%s (%s)", ch ? ch : "?", qn ? qn->text : "displacement"));
+                }
+                add_seq(c, dv, "actuators", rq_map_get(d, "actuators"));
+                continue;
+            }
             add_str(c, dv, "use", text_of(rq_map_get(d, "use")));
             const rq_node *at = rq_map_get(d, "attach");
             inode *ao = add(c, dv, "attach", I_OBJ);

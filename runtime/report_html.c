@@ -14,6 +14,7 @@
 #include "plant.h"
 #include "plot.h"
 #include "report_internal.h"
+#include "stability.h"
 
 /* ---- HTML ----------------------------------------------------------------------- */
 
@@ -77,7 +78,9 @@ static void html_summary(rq_svg *w, const rep *R)
         dev[0] = '\0';
         for (size_t d = 0; d < st->conf[c].ndev && off < sizeof dev; d++)
             off += (size_t)snprintf(dev + off, sizeof dev - off, "%s%s", d ? ", " : "", st->conf[c].dev[d].name);
-        rq_page_text(w, "td", NULL, st->conf[c].ndev ? dev : "none");
+        for (size_t d = 0; d < st->conf[c].nact && off < sizeof dev; d++)
+            off += (size_t)snprintf(dev + off, sizeof dev - off, "%s%s", off ? ", " : "", st->conf[c].act[d].name);
+        rq_page_text(w, "td", NULL, st->conf[c].ndev + st->conf[c].nact ? dev : "none");
         h_num(w, r->pi[c], 4);
         h_num(w, r->pi[st->baseline] > 0 ? r->pi[c] / r->pi[st->baseline] : 0, 4);
         double lo = INFINITY, hi = 0;
@@ -360,6 +363,35 @@ static void html_devices(rq_svg *w, const rep *R)
             rq_page_text(w, "td", NULL, rq_network_name(a->net));
             rq_page_text(w, "td", NULL, ports);
             rq_page_text(w, "td", NULL, modes);
+            rq_svg_close(w);
+            ndev++;
+        }
+    /* active devices (issue 23): sensors -> actuators, the closed loop */
+    for (size_t c = 0; c < st->nconf; c++)
+        for (size_t d = 0; d < st->conf[c].nact; d++) {
+            const rq_rt_active *a = &st->conf[c].act[d];
+            static const char *const qn[3] = {"d", "v", "a"};
+            char ports[768], loopt[256];
+            off = 0;
+            ports[0] = '\0';
+            for (size_t k = 0; k < a->ns && off < sizeof ports; k++)
+                off += (size_t)snprintf(ports + off, sizeof ports - off, "%s%s (%s)", k ? ", " : "",
+                                        pl->out_name[a->sens[k]], qn[a->sorder[k]]);
+            for (size_t k = 0; k < a->na && off < sizeof ports; k++)
+                off += (size_t)snprintf(ports + off, sizeof ports - off, "%s%s", k ? ", " : " \xE2\x86\x92 ",
+                                        pl->in_name[a->act[k]]);
+            const rq_stability *sb = R->r->conf[c].stab;
+            if (sb && a->kind == RQ_DEV_SS)
+                snprintf(loopt, sizeof loopt, "closed loop: %zu states, smallest damping %.3g, abscissa %.3g 1/s", sb->n,
+                         sb->min_zeta, sb->abscissa);
+            else
+                snprintf(loopt, sizeof loopt, "%s", a->kind == RQ_DEV_HOC ? "harmonic optimal control" : "measured table");
+            rq_page_open(w, "tr", NULL);
+            rq_page_text(w, "td", NULL, st->conf[c].name);
+            rq_page_text(w, "td", NULL, a->name);
+            rq_page_text(w, "td", NULL, a->kind == RQ_DEV_SS ? "active (state space)" : a->kind == RQ_DEV_FRF ? "frf table" : "hoc");
+            rq_page_text(w, "td", NULL, ports);
+            rq_page_text(w, "td", NULL, loopt);
             rq_svg_close(w);
             ndev++;
         }

@@ -125,10 +125,18 @@ static rq_status signal_row(loop *l, const rq_rt_study *st, size_t o, int order,
             return RQ_ERR_NUMERIC;
         }
         /* next: c <- c A, feedthrough c B */
+        /* c B vanishes for a mechanical plant's displacement or velocity
+         * (force does not move them instantly); in a transformed state
+         * space it comes out as rounding, |c B| ~ eps sum |c_i| |B_ib|,
+         * which is taken as the zero it is */
         dzero = 1;
         for (size_t b = 0; b < nin; b++) {
-            double v = 0;
-            for (size_t i = 0; i < nx; i++) v += c[i] * l->Bp[i + b * nx];
+            double v = 0, mag = 0;
+            for (size_t i = 0; i < nx; i++) {
+                v += c[i] * l->Bp[i + b * nx];
+                mag += fabs(c[i] * l->Bp[i + b * nx]);
+            }
+            if (fabs(v) <= 1e-12 * mag) v = 0;
             l->Wd[r + b * nw] = v;
             dzero &= v == 0;
         }
