@@ -332,6 +332,55 @@ static void html_model_table(rq_svg *w, const rep *R)
 }
 
 /* Every device of every configuration with its ports and tuning. */
+/* The harmonic optimal control's actuator forces (issue 23): what sizes an
+ * actuator, per configuration, actuator and harmonic. */
+static void html_hoc_forces(rq_svg *w, const rep *R)
+{
+    const rq_rt_study *st = R->st;
+    size_t any = 0;
+    for (size_t c = 0; c < st->nconf; c++) any += R->r->conf[c].nhoc && R->r->conf[c].hoc_f && !R->r->conf[c].failure;
+    if (!any) return;
+    rq_page_text(w, "h3", NULL, "Actuator forces of harmonic optimal control (peak, N or N m, and phase)");
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
+    rq_page_text(w, "th", NULL, "configuration");
+    rq_page_text(w, "th", NULL, "actuator");
+    for (size_t h = 0; h < st->nh; h++) {
+        char hd[64];
+        snprintf(hd, sizeof hd, "%.4g Hz", st->h[h].f_hz);
+        rq_page_text(w, "th", NULL, hd);
+    }
+    rq_svg_close(w);
+    rq_svg_close(w);
+    rq_page_open(w, "tbody", NULL);
+    for (size_t c = 0; c < st->nconf; c++) {
+        const rq_conf_result *cr = &R->r->conf[c];
+        if (!cr->nhoc || !cr->hoc_f || cr->failure) continue;
+        size_t k = 0;
+        for (size_t d = 0; d < st->conf[c].nact; d++) {
+            const rq_rt_active *a = &st->conf[c].act[d];
+            if (a->kind != RQ_DEV_HOC) continue;
+            for (size_t i = 0; i < a->na; i++, k++) {
+                char nm[256];
+                snprintf(nm, sizeof nm, "%s: %s", a->name, st->plant->in_name[a->act[i]]);
+                rq_page_open(w, "tr", NULL);
+                rq_page_text(w, "td", NULL, st->conf[c].name);
+                rq_page_text(w, "td", NULL, nm);
+                for (size_t h = 0; h < st->nh; h++) {
+                    rq_cplx f = cr->hoc_f[k + cr->nhoc * h];
+                    char v[64];
+                    snprintf(v, sizeof v, "%.4g at %.1f\xC2\xB0", cabs(f), carg(f) * 180 / M_PI);
+                    rq_page_text(w, "td", NULL, v);
+                }
+                rq_svg_close(w);
+            }
+        }
+    }
+    rq_svg_close(w);
+    rq_svg_close(w);
+}
+
 static void html_devices(rq_svg *w, const rep *R)
 {
     const rq_rt_study *st = R->st;
@@ -405,6 +454,7 @@ static void html_devices(rq_svg *w, const rep *R)
     }
     rq_svg_close(w);
     rq_svg_close(w);
+    html_hoc_forces(w, R);
 }
 
 /* One row per distinct seat network and state, with the seats using it. */
