@@ -207,8 +207,11 @@ rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o_in, rq_
         return RQ_ERR_NOMEM;
     }
     size_t nconf = 0;
+    /* every configuration but those with harmonic optimal control, whose
+     * forces change with the occupancy (issue 23; asked for by name, one is
+     * refused with the reason) */
     for (size_t c = 0; c < st->nconf; c++)
-        if (o->conf < 0 || (size_t)o->conf == c) {
+        if ((o->conf < 0 && !rq_conf_hoc_count(st, c)) || (o->conf >= 0 && (size_t)o->conf == c)) {
             want[c] = 1;
             nconf++;
         }
