@@ -172,6 +172,27 @@ for name, v, tol in checks:
 cl = ri["configurations"]["tf"]["active"]["closed_loop"]
 assert cl["unstable"] == 0 and cl["not_in_loop"] == 0, cl
 PY
+# the overall rating with the non-collocated controller (its K in every
+# distribution's interface system): the most and least comfortable
+# distributions of 3 passengers against a run of exactly that seating
+sed -n '1,/^  net:/p' "$T/study.yaml" | sed '$d' >"$T/ov.yaml"
+sed -n '/^  tf:/,/^  zpk:/p' "$T/study.yaml" | sed '$d' >>"$T/ov.yaml"
+printf 'baseline: baseline\n' >>"$T/ov.yaml"
+"$R" run "$T/ov.yaml" --overall --json --no-report -o "$T/ov" >"$T/ov.json" 2>"$T/ov.err" || { cat "$T/ov.err"; fail "run --overall"; }
+for k in min max; do
+  seats=$(python3 -c "
+import json; o = json.load(open('$T/ov.json'))['overall']['tf']
+print(','.join([x for x in o if x['n_p'] == 3][0]['seats_$k']))")
+  "$R" run "$T/ov.yaml" --occupied "$seats" --json --no-report -o "$T/oc$k" >"$T/oc$k.json" 2>/dev/null || fail "run --occupied $seats"
+  python3 - "$T" $k <<'PY'
+import json, sys
+d, k = sys.argv[1], sys.argv[2]
+o = [x for x in json.load(open(f"{d}/ov.json"))["overall"]["tf"] if x["n_p"] == 3][0][f"pi_{k}"]
+r = json.load(open(f"{d}/oc{k}.json"))["configurations"]["tf"]["pi"]
+print(f"overall with the controller, PI {k} of 3 passengers against the run: {abs(o - r) / r:.2e}")
+assert abs(o - r) <= 1e-9 * r, (o, r)
+PY
+done
 # (d), (e): a 2-DOF plant x1, x2 (and a separate seat DOF S1.z) in state-space form
 python3 - "$T" <<'PY'
 import numpy as np, sys, json
