@@ -1,7 +1,7 @@
 # Active and measured devices (issue 23) against independent references.
 #  (a) a device given as a state space equal to a network's own (`rideq
-#      compile -o`) gives the network's results (1e-10; interface and
-#      monolithic paths);
+#      compile -o`, Matrix Market and MAT-file) gives the network's results
+#      (1e-10; interface and monolithic paths);
 #  (b) the same from its measured dynamic-stiffness table (`rideq frf` of
 #      the network at every harmonic, the band's included): 1e-10; and a
 #      spring-damper table at two frequencies interpolated linearly (exact
@@ -37,6 +37,7 @@ elements:
   - {damper: [A, B], c: 80.0}
 EOF
 "$R" compile "$T/net.yaml" -o "$T/ss.mtx" >/dev/null || fail "compile -o"
+"$R" compile "$T/net.yaml" -o "$T/ss.mat" >/dev/null || fail "compile -o .mat"
 # the harmonics of the example's loads, nominal and band
 "$R" run "$H/study.yaml" --json --no-report -o "$T/h" >"$T/h.json" 2>/dev/null || fail "example run"
 F=$(python3 -c "
@@ -100,6 +101,12 @@ configurations:
         sensors: $SENS
         actuators: [strut_fl_top, strut_fl_bot]
         statespace: {A: ss_A.mtx, B: ss_B.mtx, C: ss_C.mtx, D: ss_D.mtx}
+  ss_mat:
+    devices:
+      - name: dev
+        sensors: $SENS
+        actuators: [strut_fl_top, strut_fl_bot]
+        statespace: {mat: ss.mat}
   table:
     devices:
       - name: measured
@@ -158,6 +165,7 @@ def bandpi(r, c):
 checks = [
     ("ss = network (interface)", diff(acc(ri, "net"), acc(ri, "ss")), 1e-10),
     ("ss = network (monolithic)", diff(acc(ri, "net"), acc(rm, "ss")), 1e-10),
+    ("ss from a MAT-file = the .mtx files", diff(acc(ri, "ss"), acc(ri, "ss_mat")), 0),
     ("table = network (interface)", diff(acc(ri, "net"), acc(ri, "table")), 1e-10),
     ("table = network (monolithic)", diff(acc(ri, "net"), acc(rm, "table")), 1e-10),
     ("table = network over the band (PI)", diff(bandpi(ri, "net"), bandpi(ri, "table")), 1e-10),
