@@ -25,7 +25,9 @@
 #include <string.h>
 
 #include "front.h"
+#include "la.h"
 #include "matread.h"
+#include "mem.h"
 #include "plant_param.h"
 #include "studyc.h"
 
@@ -406,6 +408,53 @@ static int covers(rq_session *s, const rq_rt_active *a, const rq_rt_study *st, c
     return 0;
 }
 
+/* A co-located table (each sensor the output of its actuator's port, in
+ * order) of a passive device dissipates: with K_d = K diag((jw)^o) the
+ * stiffness per displacement, the Hermitian (K_d - K_d^H) / 2j is positive
+ * semidefinite at every w > 0 (the work done on the device per cycle is
+ * pi u^H ((K_d - K_d^H) / 2j) u).  A negative eigenvalue beyond rounding
+ * (usually the table of the force on the host instead of on the device, or
+ * an e^{-jwt} phase convention) is a warning naming the row.  Its smallest
+ * eigenvalue from the real symmetric embedding [Re H, -Im H; Im H, Re H]. */
+static void passivity(rq_session *s, const rq_rt_active *a, const rq_plant *pl, const rq_node *at)
+{
+    size_t n = a->na;
+    if (a->ns != n) return;
+    for (size_t j = 0; j < n; j++)
+        if (strcmp(pl->out_name[a->sens[j]], pl->in_name[a->act[j]]) != 0) return;
+    double *S = rq_malloc_array(4 * n * n, sizeof *S), *w = rq_malloc_array(2 * n, sizeof *w);
+    rq_cplx *Kd = rq_malloc_array(n * n, sizeof *Kd);
+    for (size_t r = 0; S && w && Kd && r < a->nf; r++) {
+        double om = 2 * M_PI * a->f[r], big = 0;
+        for (size_t j = 0; j < n; j++) {
+            rq_cplx g = cpow(I * om, a->sorder[j]);
+            for (size_t i = 0; i < n; i++) {
+                Kd[i + j * n] = a->K[i + j * n + r * n * n] * g;
+                big = fmax(big, cabs(Kd[i + j * n]));
+            }
+        }
+        for (size_t j = 0; j < n; j++)
+            for (size_t i = 0; i < n; i++) {
+                rq_cplx h = (Kd[i + j * n] - conj(Kd[j + i * n])) / (2 * I);
+                S[i + j * 2 * n] = S[n + i + (n + j) * 2 * n] = creal(h);
+                S[n + i + j * 2 * n] = cimag(h);
+                S[i + (n + j) * 2 * n] = -cimag(h);
+            }
+        if (rq_la_syev(2 * n, S, 2 * n, w) != RQ_LA_OK) break;
+        if (w[0] < -1e-9 * big) {
+            rq_warning(s, at->span, "not-passive",
+                       "device '%s': the table is not passive at %.6g Hz (row %zu): it does work on the plant "
+                       "(smallest eigenvalue of (K - K^H)/2j is %.6g N/m); the forces are those the host applies "
+                       "to the device",
+                       a->name, a->f[r], r + 1, w[0]);
+            break;
+        }
+    }
+    rq_free(S);
+    rq_free(w);
+    rq_free(Kd);
+}
+
 static int form_frf(rq_session *s, const rq_doc *sd, const rq_node *src, const rq_rt_study *st, rq_rt_active *a)
 {
     rq_matrix m;
@@ -438,6 +487,7 @@ static int form_frf(rq_session *s, const rq_doc *sd, const rq_node *src, const r
         for (size_t k = 0; k < nk; k++) a->K[k + r * nk] = m.v[r + (1 + 2 * k) * m.rows] + I * m.v[r + (2 + 2 * k) * m.rows];
     }
     rc = covers(s, a, st, at);
+    if (rc == 0) passivity(s, a, st->plant, at);
 done:
     rq_matrix_free(&m);
     return rc;

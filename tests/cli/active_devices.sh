@@ -144,6 +144,17 @@ rating: {purpose: comfort, exposure: 3600}
 EOF
 "$R" run "$T/study.yaml" --json --no-report -o "$T/i" >"$T/i.json" 2>"$T/i.err" || { cat "$T/i.err"; fail "run"; }
 "$R" run "$T/study.yaml" --json --no-report --monolithic -o "$T/m" >"$T/m.json" 2>"$T/m.err" || { cat "$T/m.err"; fail "run --monolithic"; }
+! grep -q 'not passive' "$T/i.err" || { cat "$T/i.err"; fail "a passive table warned"; }
+# the sign check of a co-located table: the force on the host (-K) instead
+# of on the device does work on the plant, a warning at the table
+python3 -c "
+for line in open('$T/kc.csv'):
+    v = [float(x) for x in line.split(',')]
+    print(', '.join(repr(x) for x in [v[0]] + [-x for x in v[1:]]))" >"$T/kc_neg.csv"
+sed 's/frf: {file: kc.csv}/frf: {file: kc_neg.csv}/' "$T/study.yaml" >"$T/neg.yaml"
+"$R" check "$T/neg.yaml" 2>"$T/neg.err" || { cat "$T/neg.err"; fail "check neg"; }
+grep -q "^$T/neg.yaml:[0-9]*:[0-9]*: warning: device 'kc': the table is not passive at 20 Hz (row 1): it does work on the plant" "$T/neg.err" ||
+  { cat "$T/neg.err"; cat "$T/kc_neg.csv"; fail "no passivity warning for -K"; }
 python3 - "$T" <<'PY'
 import json, sys
 d = sys.argv[1]
