@@ -21,6 +21,7 @@ params:
   m_msa: 15.0       # tuning mass per strut, kg
   m_mva: 25.0       # mast absorber mass, kg
   effort: 1.0e-10   # AVC effort penalty, (m/s^2)^2 per N^2
+  w_crew: 2.0       # AVC weight of the cockpit accelerometers (the cabin's: 1)
 configurations:
   baseline: {}
   msa:
@@ -55,7 +56,7 @@ configurations:
           - {channel: CBN4R.z, quantity: acceleration}
           - {channel: CBN4L.z, quantity: acceleration}
         actuators: [frame_fl.z, frame_fr.z, frame_al.z, frame_ar.z]
-        hoc: {weights: [2, 2, 1, 1, 1, 1, 1, 1, 1, 1], effort: effort}
+        hoc: {weights: [w_crew, w_crew, 1, 1, 1, 1, 1, 1, 1, 1], effort: effort}
   avc+msa:
     compose: [msa, avc]
 baseline: baseline
