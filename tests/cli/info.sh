@@ -117,6 +117,13 @@ for p in sorted(glob.glob(os.path.join(d, "*.json"))):
             if [dv["name"] for dv in c["devices"]] != [dv["name"] for dv in devs]:
                 fail(f"{p}: devices of {c['name']}")
             for dv, ydv in zip(c["devices"], devs):
+                if "use" not in ydv:  # an active device (issue 23): its form and channels
+                    form = [f for f in ("statespace", "transfer", "zpk", "frf", "hoc") if f in ydv]
+                    sens = [f"{x['channel']} ({x.get('quantity', 'displacement')})" if isinstance(x, dict)
+                            else f"{x} (displacement)" for x in ydv["sensors"]]
+                    if [dv["form"]] != form or dv["sensors"] != sens or dv["actuators"] != ydv["actuators"]:
+                        fail(f"{p}: active device {dv['name']}")
+                    continue
                 if dv["use"] != ydv["use"] or dv["attach"] != ydv["attach"]:
                     fail(f"{p}: device {dv['name']}")
         for key in ("plant", "loads", "seatmap"):
