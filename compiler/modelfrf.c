@@ -231,7 +231,7 @@ static rq_status model_frf(rq_session *s, const char *path, const char *config, 
             st->h = h;
             st->nh = nf;
             rc = rq_interface_new(st, 0, &ifc, err, errlen);
-            rq_eval_out eo = {acc, 1, 0, NULL};
+            rq_eval_out eo = {acc, 1, 0, NULL, NULL};
             if (rc == RQ_OK) rc = rq_eval_coupled(st, ifc, (size_t)conf, occ, &eo, err, errlen);
             rq_interface_free(ifc);
             ifc = NULL;

@@ -742,6 +742,7 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
             st->eval_occ[k] = 1;
         }
     }
+    if (rq_contacts_load(s, st, sm, sd) != 0) goto fail;
     rq_scope_warn_unused(s, sd->scope);
     rq_scope_warn_unused(s, ld->scope);
     rq_scope_warn_unused(s, sm->scope);

@@ -43,4 +43,10 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *doc, rq_rt_study **out
 int rq_criteria_load(rq_session *s, rq_rt_study *st, const rq_doc *sd);
 int rq_kind_check_criteria(rq_session *s, const rq_doc *doc);
 
+/* `contacts:` of the seat map sm (after its seats and the study's
+ * stations) into st->contact and hidden stations, and `rating: {pi}` of
+ * the study sd (after evaluate: and the loads' band; contact.c).  0, or -1
+ * with errors on s. */
+int rq_contacts_load(rq_session *s, rq_rt_study *st, const rq_doc *sm, const rq_doc *sd);
+
 #endif

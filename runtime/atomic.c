@@ -159,7 +159,7 @@ rq_status rq_output_check(const char *path, size_t ninputs, const char *const *i
     return rc;
 }
 
-static const char *const run_names[] = {"results.json", "seats.csv", "harmonics.csv", "criteria.csv", "overall.csv",
+static const char *const run_names[] = {"results.json", "seats.csv", "harmonics.csv", "contacts.csv", "criteria.csv", "overall.csv",
                                         "report.html", "results.partial.json", "plots", NULL};
 static const char *const sweep_names[] = {"sweep.csv", "sweep.json", "population.csv", "population.json",
                                           "manifest.json", "report.html", "points", "plots", NULL};

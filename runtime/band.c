@@ -60,7 +60,7 @@ rq_status rq_band_run(const rq_rt_study *st, const rq_run_options *o, rq_results
             rc = RQ_ERR_NOMEM;
             goto done;
         }
-        rq_eval_out eo = {acc, 1.0, 0, NULL};
+        rq_eval_out eo = {acc, 1.0, 0, NULL, NULL};
         rc = o->monolithic ? rq_eval_monolithic(&view, c, r->occ, &eo, err, errlen)
                            : rq_eval_coupled(&view, ifc, c, r->occ, &eo, err, errlen);
         if (rc != RQ_OK) goto done; /* the message names the frequency */

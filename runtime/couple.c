@@ -77,7 +77,7 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     *out = NULL;
     rq_interface *ifc = rq_calloc(1, sizeof *ifc);
     if (!ifc) return RQ_ERR_NOMEM;
-    size_t maxp = count_ports(st) + 1, maxl = 1, maxs = 2 * st->nseats + 3 * st->nstations + 1;
+    size_t maxp = count_ports(st) + 1, maxl = 1, maxs = 2 * st->nseats + 3 * rq_study_nsta(st) + 1;
     for (size_t h = 0; h < st->nh; h++) maxl += st->h[h].nf;
     ifc->P = rq_malloc_array(maxp, sizeof *ifc->P);
     ifc->Pout = rq_malloc_array(maxp, sizeof *ifc->Pout);
@@ -101,7 +101,7 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
             }
         }
     }
-    for (size_t k = 0; k < st->nstations; k++)
+    for (size_t k = 0; k < rq_study_nsta(st); k++)
         for (int a = 0; a < 3; a++) {
             long o = st->station[k].out[a];
             if (o >= 0 && ifc->sidx[o] < 0) {
@@ -238,8 +238,10 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
                 goto done;
             }
             acc[2] = y[sn->rate_out] * rq_jw_pow(omega, 2 - sn->rate_order);
+            if (out->floor_z)
+                out->floor_z[h + s * st->nh] = sn->at.nports == 1 ? -omega * omega * work[0] : 0;
         }
-        for (size_t k = 0; out->sta && k < st->nstations; k++)
+        for (size_t k = 0; out->sta && k < rq_study_nsta(st); k++)
             for (int a = 0; a < 3; a++) {
                 long o = st->station[k].out[a];
                 out->sta[(size_t)a + 3 * (h + k * st->nh)] = o >= 0 ? -omega * omega * ys[ifc->sidx[o]] : 0;
@@ -320,7 +322,7 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
     }
     size_t nloads = 0;
     for (size_t h = 0; h < st->nh; h++) nloads += st->h[h].nf;
-    m->rows = rq_malloc_array(nrow + 2 * st->nseats + 3 * st->nstations + 1, sizeof *m->rows);
+    m->rows = rq_malloc_array(nrow + 2 * st->nseats + 3 * rq_study_nsta(st) + 1, sizeof *m->rows);
     m->cols = rq_malloc_array(nrow + nloads + 1, sizeof *m->cols);
     if (!m->rows || !m->cols) return RQ_ERR_NOMEM;
     for (size_t k = 0; k < m->nnet; k++)
@@ -332,7 +334,7 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
     for (size_t s = 0; s < st->nseats; s++)
         for (int a = 0; a < 2; a++)
             if (st->seat[s].floor_out[a] >= 0) m->rows[nrow++] = (size_t)st->seat[s].floor_out[a];
-    for (size_t k = 0; k < st->nstations; k++)
+    for (size_t k = 0; k < rq_study_nsta(st); k++)
         for (int a = 0; a < 3; a++)
             if (st->station[k].out[a] >= 0) m->rows[nrow++] = (size_t)st->station[k].out[a];
     m->nrow = nrow;
@@ -445,10 +447,15 @@ static void mono_outputs(const mono *m, size_t h, double omega, rq_eval_out *out
             yv += ss->D[r + q * ss->ldd] * g * up;
         }
         acc[2] = yv * rq_jw_pow(omega, 2 - sn->rate_order);
+        if (out->floor_z) {
+            rq_cplx up = 0;
+            for (size_t j = 0; j < n && mn->a->nports == 1; j++) up += Cout[pbase + j * nrow] * b[j];
+            out->floor_z[h + s * st->nh] = -omega * omega * up;
+        }
         pbase += mn->a->nports;
     }
     /* the stations' rows follow the seats' floor rows */
-    for (size_t k = 0; k < st->nstations; k++)
+    for (size_t k = 0; k < rq_study_nsta(st); k++)
         for (int a = 0; a < 3; a++) {
             if (st->station[k].out[a] < 0) continue;
             rq_cplx d = 0;

@@ -15,6 +15,7 @@
 
 #include "atomic.h"
 #include "emit_band.h"
+#include "emit_contact.h"
 #include "emit_harmonics.h"
 #include "enumerate.h"
 #include "frf.h"
@@ -71,6 +72,7 @@ static void json_seat(rq_jsonw *w, const rq_results *r, size_t c, size_t s)
     rq_jsonw_obj_end(w);
     rq_emit_seat_levels_json(w, r, c, s);
     rq_emit_seat_extra_json(w, r, c, s);
+    rq_emit_seat_contact_json(w, r, c, s);
     rq_jsonw_obj_end(w);
 }
 
@@ -348,7 +350,8 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     size_t n = strlen(dir) + 32;
     char *path = rq_malloc(n);
     if (!path) return RQ_ERR_NOMEM;
-    rq_atomic a, b, c, d, e, k;
+    rq_atomic a, b, c, d, e, k, t;
+    memset(&t, 0, sizeof t);
     memset(&e, 0, sizeof e);
     memset(&k, 0, sizeof k);
     memset(&a, 0, sizeof a);
@@ -369,6 +372,11 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
     if (!hc) goto io;
     rq_write_harmonics_csv(r, hc);
     if (rq_atomic_commit(&e) != 0) goto io;
+    snprintf(path, n, "%s/contacts.csv", dir);
+    FILE *tc = rq_atomic_open(&t, path);
+    if (!tc) goto io;
+    rq_write_contacts_csv(r, tc);
+    if (rq_atomic_commit(&t) != 0) goto io;
     if (r->st->crit) {
         snprintf(path, n, "%s/criteria.csv", dir);
         FILE *kc = rq_atomic_open(&k, path);
@@ -403,6 +411,7 @@ nonfinite:
     rq_atomic_abort(&d);
     rq_atomic_abort(&e);
     rq_atomic_abort(&k);
+    rq_atomic_abort(&t);
     rq_free(path);
     errno = EDOM;
     return RQ_ERR_NUMERIC;
@@ -413,6 +422,7 @@ io:
     rq_atomic_abort(&d);
     rq_atomic_abort(&e);
     rq_atomic_abort(&k);
+    rq_atomic_abort(&t);
     rq_free(path);
     return RQ_ERR_IO;
 }

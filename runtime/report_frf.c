@@ -113,7 +113,7 @@ rq_status rq_report_frf_compute(const rq_results *r, size_t npoints, double from
     grid.nh = nf;
     if ((rc = rq_interface_new(&grid, nthreads, &ifc, err, errlen)) != RQ_OK) goto fail;
     for (size_t c = 0; c < st->nconf; c++) {
-        rq_eval_out eo = {out->acc + 3 * nf * st->nseats * c, 1.0, 0, NULL};
+        rq_eval_out eo = {out->acc + 3 * nf * st->nseats * c, 1.0, 0, NULL, NULL};
         if ((rc = rq_eval_coupled(&grid, ifc, c, r->occ, &eo, err, errlen)) != RQ_OK) goto fail;
     }
     rq_interface_free(ifc);

@@ -51,7 +51,7 @@ rq_status rq_rep_dists_compute(rep *R)
                 if (!d->occ || !d->a_v) goto done;
                 for (size_t s = 0; s < st->nseats; s++) d->occ[s] = (unsigned char)(st->seat[s].crew || (set && set[s]));
                 d->pi_row = kind ? row.pi_max : row.pi_min;
-                rq_eval_out eo = {acc, 1.0, 0, NULL};
+                rq_eval_out eo = {acc, 1.0, 0, NULL, NULL};
                 if ((rc = rq_eval_coupled(st, ifc, c, d->occ, &eo, R->err, R->errlen)) != RQ_OK) goto done;
                 double sum = 0;
                 size_t nocc = 0;

@@ -49,6 +49,10 @@ typedef struct rq_conf_result {
     size_t band_worst_pi;
     size_t *band_worst_seat;
     double pi_nominal;            /* PI at the nominal speed (r->pi is the rated one) */
+    /* contact points and seat transmissibility (runtime/contact.c) */
+    rq_cplx *floor_z;             /* nseats * nh: floor z at the seat's floor port */
+    struct rq_contact_result *contact; /* st->ncontacts */
+    struct rq_seat_contact *sc;   /* nseats */
 } rq_conf_result;
 
 struct rq_results {

@@ -8,6 +8,7 @@
 
 #include "frf.h"
 #include "la_hess.h"
+#include "contact.h"
 #include "mem.h"
 #include "results.h"
 
@@ -106,7 +107,9 @@ void rq_rt_study_free(rq_rt_study *st)
         attach_free(&st->seat[s].occupied.at);
     }
     rq_free(st->seat);
-    for (size_t k = 0; k < st->nstations; k++) rq_free(st->station[k].name);
+    for (size_t k = 0; k < rq_study_nsta(st); k++) rq_free(st->station[k].name);
+    for (size_t k = 0; k < st->ncontacts; k++) rq_free(st->contact[k].source);
+    rq_free(st->contact);
     rq_free(st->station);
     if (st->crit) {
         rq_free(st->crit->name);
@@ -155,6 +158,9 @@ void rq_results_free(rq_results *r)
         rq_free(r->conf[c].seat);
         rq_free(r->conf[c].acc);
         rq_free(r->conf[c].sta);
+        rq_free(r->conf[c].floor_z);
+        rq_free(r->conf[c].contact);
+        rq_free(r->conf[c].sc);
         rq_free(r->conf[c].failure);
         rq_free(r->conf[c].health);
         rq_free(r->conf[c].band_pi);
@@ -255,16 +261,19 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
         cr->name = st->conf[c].name;
         cr->seat = rq_calloc(st->nseats + 1, sizeof *cr->seat);
         cr->acc = rq_calloc(3 * st->nh * st->nseats + 1, sizeof *cr->acc);
-        cr->sta = rq_calloc(3 * st->nh * st->nstations + 1, sizeof *cr->sta);
+        cr->sta = rq_calloc(3 * st->nh * rq_study_nsta(st) + 1, sizeof *cr->sta);
+        cr->floor_z = rq_calloc(st->nh * st->nseats + 1, sizeof *cr->floor_z);
+        cr->contact = rq_calloc(st->ncontacts + 1, sizeof *cr->contact);
+        cr->sc = rq_calloc(st->nseats + 1, sizeof *cr->sc);
         if (st->rating.purpose == RQ_PURPOSE_HEALTH && !(cr->health = rq_calloc(st->nseats + 1, sizeof *cr->health))) {
             rc = RQ_ERR_NOMEM;
             goto fail;
         }
-        if (!cr->seat || !cr->acc || !cr->sta) {
+        if (!cr->seat || !cr->acc || !cr->sta || !cr->floor_z || !cr->contact || !cr->sc) {
             rc = RQ_ERR_NOMEM;
             goto fail;
         }
-        rq_eval_out eo = {cr->acc, 1.0, 0, cr->sta};
+        rq_eval_out eo = {cr->acc, 1.0, 0, cr->sta, cr->floor_z};
         rc = o->monolithic ? rq_eval_monolithic(st, c, r->occ, &eo, err, errlen)
                            : rq_eval_coupled(st, ifc, c, r->occ, &eo, err, errlen);
         if (rc == RQ_ERR_NUMERIC && o->keep_partial) {
@@ -285,10 +294,16 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
                 goto fail;
             }
             sr->occupied = r->occ[s];
-            if (sr->occupied) {
-                sum += sr->a_v * sr->a_v;
-                nocc++;
-            }
+        }
+        if ((rc = rq_contact_rate(r, c)) != RQ_OK) {
+            snprintf(err, errlen, "configuration '%s': the contact points' ISO rating failed", st->conf[c].name);
+            goto fail;
+        }
+        for (size_t s = 0; s < st->nseats; s++) {
+            if (!r->occ[s]) continue;
+            double v = rq_contact_pi_value(r, c, s); /* the seat surface's a_v unless rating: {pi: ...} */
+            sum += v * v;
+            nocc++;
         }
         r->pi[c] = nocc ? sqrt(sum) / (double)nocc : 0.0;
         cr->pi_nominal = r->pi[c];

@@ -77,6 +77,28 @@ typedef struct rq_rt_station {
     long out[3];
 } rq_rt_station;
 
+/* A contact point of a seat's occupant other than the seat surface (the
+ * seat map's `contacts:`, issue 16; docs/iso.md): the backrest and the feet
+ * rated with ISO 2631-1's weightings and k-factors (Table 1, 8.2.2), the
+ * hands with ISO 5349-1's Wh and the vibration total value a_hv.  Its
+ * acceleration is the seat's rated one (from surface), the seat's floor
+ * (from floor: the floor x and y the seat rates, z at the seat's floor
+ * port) or plant outputs (a hidden station st->station[sta], sta >=
+ * nstations, evaluated with the named stations). */
+enum { RQ_CP_BACKREST, RQ_CP_FEET, RQ_CP_HANDS, RQ_CP_COUNT };
+enum { RQ_CP_FROM_SURFACE, RQ_CP_FROM_FLOOR, RQ_CP_FROM_OUTPUTS };
+typedef struct rq_rt_contact {
+    size_t seat;
+    int point;         /* RQ_CP_* */
+    int from;          /* RQ_CP_FROM_* */
+    size_t sta;        /* RQ_CP_FROM_OUTPUTS: its station */
+    int axis[3];       /* axes rated */
+    char *source;      /* "surface", "floor", the plant node, or "channels" */
+} rq_rt_contact;
+
+/* "backrest", "feet", "hands" (runtime/contact.c). */
+const char *rq_contact_point_name(int point);
+
 /* Vibration criteria (`criteria:` of the study, kind: criteria; issue 16,
  * compiler/criteria.c): one limit (peak, m/s^2; 0: none) per station class
  * (RQ_CRIT_CREW, _PASSENGER, _STATION), harmonic and axis. */
@@ -96,6 +118,11 @@ typedef struct rq_rt_config {
     size_t ndev;
     rq_rt_attach *dev; /* owned */
 } rq_rt_config;
+
+/* The point value the study's PI (paper Eq. 16) sums (rating: {pi: ...}):
+ * the seat surface's a_v, the overall vibration total value of the seat,
+ * backrest and feet (ISO 2631-1 8.2.3), or one contact point's value. */
+enum { RQ_PI_SEAT, RQ_PI_TOTAL, RQ_PI_BACKREST, RQ_PI_FEET, RQ_PI_HANDS };
 
 typedef struct rq_rt_rating {
     rq_posture posture;
@@ -125,10 +152,18 @@ struct rq_study {
     size_t nstations;          /* stations: of the study */
     rq_rt_station *station;
     rq_rt_criteria *crit;      /* criteria: of the study, or NULL */
+    size_t ncontacts;          /* contacts: of the seat map (issue 16) */
+    rq_rt_contact *contact;
+    size_t nsta_hidden;        /* stations after the named ones: the contact points' plant outputs */
+    int pi_point;              /* rating: {pi: ...}: RQ_PI_SEAT (paper Eq. 16), RQ_PI_TOTAL or RQ_PI_BACKREST + point */
 };
 typedef struct rq_study rq_rt_study;
 
 void rq_rt_study_free(rq_rt_study *st);
+
+/* Stations evaluated by a coupled solve: the named ones, then the contact
+ * points' hidden ones. */
+static inline size_t rq_study_nsta(const rq_rt_study *st) { return st->nstations + st->nsta_hidden; }
 
 /* Acceleration amplitudes (complex peak, m/s^2) at one seat's rating point
  * for every harmonic: acc[axis + 3*h]. */
@@ -142,7 +177,9 @@ typedef struct rq_eval_out {
     rq_cplx *acc;      /* nseats * 3 * nh, seat-major */
     double rcond_min;  /* smallest reciprocal condition of I + H Z over harmonics */
     size_t rcond_h;    /* harmonic where it occurs */
-    rq_cplx *sta;      /* nstations * 3 * nh, station-major (0 for an axis not rated), or NULL: not wanted */
+    rq_cplx *sta;      /* rq_study_nsta * 3 * nh, station-major (0 for an axis not rated), or NULL: not wanted */
+    rq_cplx *floor_z;  /* nseats * nh: the floor's z acceleration at a seat's single floor port (0 for a
+                          seat with several), seat-major, or NULL: not wanted (seat transmissibility) */
 } rq_eval_out;
 
 /* Plant receptances at the interface for all harmonics, computed once per

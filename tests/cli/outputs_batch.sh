@@ -60,7 +60,7 @@ grep -q '^optimize:' "$T/in/dh-opt.yaml" || fail "the Den Hartog study has no op
 [ -s "$T/b/dh-opt/optimize.json" ] || fail "batch: the optimize: study did not optimize"
 [ ! -e "$T/b/dh-opt/results.json" ] || fail "batch: the optimize: study ran as a plain study"
 cmp "$T/o/optimize.json" "$T/b/dh-opt/optimize.json" || fail "batch: optimize.json differs from rideq optimize's"
-[ "$(manifest_names "$T/b/dh-plain")" = "harmonics.csv results.json seats.csv " ] || fail "batch: plain study's manifest: $(manifest_names "$T/b/dh-plain")"
+[ "$(manifest_names "$T/b/dh-plain")" = "contacts.csv harmonics.csv results.json seats.csv " ] || fail "batch: plain study's manifest: $(manifest_names "$T/b/dh-plain")"
 case "$(manifest_names "$T/b/dh-opt")" in *optimize.json*) ;; *) fail "batch: optimize study's manifest";; esac
 
 # batch: a DIR/NAME over an input of that study is refused; the others run
