@@ -122,9 +122,9 @@ static int load_pi(rq_session *s, rq_rt_study *st, const rq_doc *sd)
     for (int k = 0; k < 5; k++)
         if (!strcmp(pi->text, names[k])) st->pi_point = k;
     if (st->pi_point == RQ_PI_SEAT) return 0;
-    if (st->band.n || st->eval_overall) {
-        rq_error(s, pi->span, "pi", "pi: %s is for the configurations' PI at one rotor speed; the %s keeps the seat surface",
-                 pi->text, st->band.n ? "rotor-speed band" : "overall rating over seating distributions");
+    if (st->band.worst || st->eval_overall) {
+        rq_error(s, pi->span, "pi", "pi: %s is for the configurations' PI at the nominal rotor speed; %s rates the seat surface",
+                 pi->text, st->band.worst ? "rotor_speed: worst" : "the overall rating over seating distributions");
         return -1;
     }
     if (st->pi_point < RQ_PI_BACKREST) return 0;
