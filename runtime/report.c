@@ -201,6 +201,7 @@ rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const
     if ((rc = rq_rep_fig_vdv_rel(&R)) != RQ_OK) goto fail;
     for (size_t c = 0; c < st->nconf; c++)
         if (c != st->baseline && (rc = rq_rep_fig_comfort(&R, c)) != RQ_OK) goto fail;
+    if ((rc = rq_rep_fig_transmissibility(&R)) != RQ_OK) goto fail;
     if ((rc = rq_rep_fig_levels(&R)) != RQ_OK) goto fail;
     if ((rc = rq_rep_fig_band(&R)) != RQ_OK) goto fail;
     if (R.ov) {

@@ -579,7 +579,10 @@ rq_status rq_rep_build_html(rep *R, char **out)
         rq_svg_open(&w, "section");
         rq_svg_attr(&w, "id", sec_id[sec]);
         rq_page_figures(&w, &R->figs, sec);
-        if (sec == SEC_SEATS) html_seat_table(&w, R);
+        if (sec == SEC_SEATS) {
+            html_seat_table(&w, R);
+            rq_rep_html_contacts(&w, R);
+        }
         if (sec == SEC_LEVELS) {
             rq_rep_html_levels(&w, R);
             rq_rep_html_criteria(&w, R);

@@ -13,6 +13,7 @@
  *   report_seatmap.c  the seat maps (Fig. 8)
  *   report_band.c     the rotor-speed band: PI and a_v against rotor speed
  *   report_harmonics.c the per-harmonic levels table
+ *   report_contact.c  contact points, SEAT and the seat transmissibility
  *   report_html.c     report.html: summary, tables, the model, the figures
  * Drawing goes through runtime/plot.c, svg.c and page.c.
  */
@@ -120,6 +121,11 @@ void rq_rep_html_levels(rq_svg *w, const rep *R);
 rq_status rq_rep_fig_levels(rep *R);
 /* The criteria table, with criteria (report_harmonics.c). */
 void rq_rep_html_criteria(rq_svg *w, const rep *R);
+
+/* The contact points and SEAT table; plots/transmissibility.svg
+ * (report_contact.c). */
+void rq_rep_html_contacts(rq_svg *w, const rep *R);
+rq_status rq_rep_fig_transmissibility(rep *R);
 
 /* The warnings of the run itself into R (report_html.c). */
 void rq_rep_gather_warnings(rep *R);
