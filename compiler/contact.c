@@ -9,7 +9,8 @@
  *
  * A point's acceleration is the seat's rated one (from: surface), the
  * seat's floor (from: floor) or plant outputs (node: N for N.x, N.y, N.z, or
- * channels: {x: CH, ...}); the outputs become hidden stations, evaluated by
+ * channels: {x: CH, ...}; node: N with offset: [dx, dy, dz], a point rigidly
+ * offset from N, also rates N.rx, N.ry, N.rz); the outputs become hidden stations, evaluated by
  * the coupled solve with the named ones.  Each axis must have an ISO factor
  * for the study's rating (backrest and feet: ISO 2631-1 Table 1; hands:
  * ISO 5349-1 Wh), else a positioned error says why.
@@ -31,11 +32,11 @@ static int nomem(rq_session *s)
 static const char *const point_key[RQ_CP_COUNT] = {"backrest", "feet", "hands"};
 
 /* One point spec p of seat si: appends st->contact (and a hidden station). */
-static int load_point(rq_session *s, rq_rt_study *st, size_t si, int point, const rq_node *p)
+static int load_point(rq_session *s, rq_rt_study *st, rq_scope *scope, size_t si, int point, const rq_node *p)
 {
     const rq_rt_seat *seat = &st->seat[si];
     const rq_node *from = rq_map_get(p, "from"), *node = rq_map_get(p, "node"), *ch = rq_map_get(p, "channels");
-    const rq_node *axes = rq_map_get(p, "axes");
+    const rq_node *axes = rq_map_get(p, "axes"), *off = rq_map_get(p, "offset");
     if ((from != NULL) + (node != NULL) + (ch != NULL) != 1) {
         rq_diag_note(s, rq_error(s, p->span, "contact", "seat '%s': the %s point needs one of 'from', 'node' or 'channels'",
                                  seat->name, point_key[point]),
@@ -102,8 +103,34 @@ static int load_point(rq_session *s, rq_rt_study *st, size_t si, int point, cons
             return -1;
         }
     }
+    if (off) {
+        if (!node) {
+            rq_error(s, off->span, "contact", "seat '%s': the %s point's offset is from a node (node: N), not from channels",
+                     seat->name, point_key[point]);
+            return -1;
+        }
+        rq_rt_station *rot = sta + 1;
+        for (int a = 0; a < 3; a++) {
+            if (rq_eval(s, scope, off->items[a], &ct->offset[a]) != 0) return -1;
+            const char *name = rq_sprintf(s, "%s.r%c", node->text, 'x' + a);
+            if (!name) return nomem(s);
+            rot->out[a] = rq_plant_find_output(st->plant, name);
+            if (rot->out[a] < 0) {
+                rq_diag_note(s, rq_error(s, off->span, "unknown-channel",
+                                         "seat '%s': an offset from node '%s' needs its rotation output '%s'", seat->name,
+                                         node->text, name),
+                             "a point offset from a node moves with the node's rotations; the plant has none for it");
+                return -1;
+            }
+        }
+        ct->has_offset = 1;
+        ct->sta_rot = rq_study_nsta(st) + 1;
+        const char *rname = rq_sprintf(s, "%s/%s/rotation", seat->name, point_key[point]);
+        if (!rname || !(rot->name = rq_strdup(rname))) return nomem(s);
+        st->nsta_hidden++;
+    }
     ct->from = RQ_CP_FROM_OUTPUTS;
-    ct->sta = rq_study_nsta(st);
+    ct->sta = st->nstations + st->nsta_hidden - (off ? 1 : 0);
     ct->source = rq_strdup(node ? node->text : "channels");
     const char *sname = rq_sprintf(s, "%s/%s", seat->name, point_key[point]);
     sta->name = sname ? rq_strdup(sname) : NULL;
@@ -147,7 +174,7 @@ int rq_contacts_load(rq_session *s, rq_rt_study *st, const rq_doc *sm, const rq_
 {
     const rq_node *seats = rq_map_get(sm->root, "seats"), *dflt = rq_map_get(sm->root, "contacts");
     size_t max = 0;
-    for (size_t i = 0; i < seats->n; i++) max += RQ_CP_COUNT;
+    for (size_t i = 0; i < seats->n; i++) max += 2 * RQ_CP_COUNT; /* a point with an offset has two stations */
     if (st->plant && max) {
         st->contact = rq_calloc(max, sizeof *st->contact);
         rq_rt_station *ns = rq_realloc(st->station, (st->nstations + max + 1) * sizeof *ns);
@@ -160,7 +187,7 @@ int rq_contacts_load(rq_session *s, rq_rt_study *st, const rq_doc *sm, const rq_
             for (int p = 0; p < RQ_CP_COUNT; p++) {
                 const rq_node *spec = rq_map_get(own, point_key[p]);
                 if (!spec) spec = rq_map_get(dflt, point_key[p]);
-                if (spec && load_point(s, st, si, p, spec) != 0) bad = 1;
+                if (spec && load_point(s, st, sm->scope, si, p, spec) != 0) bad = 1;
             }
         }
         if (bad) return -1;

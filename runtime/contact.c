@@ -104,8 +104,19 @@ static rq_status rate_contact(const rq_results *r, size_t c, size_t i, rq_cplx *
     } else if (ct->from == RQ_CP_FROM_FLOOR) {
         floor_acc(r, c, ct->seat, buf);
         acc = buf;
-    } else {
+    } else if (!ct->has_offset) {
         acc = cr->sta + 3 * st->nh * ct->sta;
+    } else {
+        /* rigidly offset from the node: a = a_N + alpha x r */
+        const rq_cplx *aN = cr->sta + 3 * st->nh * ct->sta, *al = cr->sta + 3 * st->nh * ct->sta_rot;
+        const double *o = ct->offset;
+        for (size_t h = 0; h < st->nh; h++) {
+            const rq_cplx *t = al + 3 * h;
+            buf[3 * h] = aN[3 * h] + (t[1] * o[2] - t[2] * o[1]);
+            buf[3 * h + 1] = aN[3 * h + 1] + (t[2] * o[0] - t[0] * o[2]);
+            buf[3 * h + 2] = aN[3 * h + 2] + (t[0] * o[1] - t[1] * o[0]);
+        }
+        acc = buf;
     }
     rq_weighting w[3];
     double k[3];

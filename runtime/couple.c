@@ -45,6 +45,8 @@ void rq_interface_free(rq_interface *ifc)
     rq_free(ifc->sidx);
     rq_free(ifc->G);
     rq_free(ifc->f);
+    rq_free(ifc->H);
+    rq_free(ifc->GH);
     rq_frf_plan_free(ifc->plan);
     rq_free(ifc);
 }
@@ -59,6 +61,22 @@ static void add_P(rq_interface *ifc, const rq_rt_attach *a)
         ifc->Pout[ifc->nP] = a->pout[k];
         ifc->P[ifc->nP++] = c;
     }
+}
+
+/* The hidden stations' receptances GH (rq_interface, runtime/study.h). */
+static rq_status hidden_receptance(const rq_rt_study *st, rq_interface *ifc, size_t ncol, const size_t *cols,
+                                   const double *omega, int nthreads, size_t *bad)
+{
+    ifc->H = rq_malloc_array(3 * st->nsta_hidden + 1, sizeof *ifc->H);
+    if (!ifc->H) return RQ_ERR_NOMEM;
+    for (size_t k = st->nstations; k < rq_study_nsta(st); k++)
+        for (int a = 0; a < 3; a++)
+            if (st->station[k].out[a] >= 0) ifc->H[ifc->nH++] = (size_t)st->station[k].out[a];
+    if (!ifc->nH) return RQ_OK;
+    ifc->GH = rq_calloc(ifc->nH * ncol * (st->nh ? st->nh : 1), sizeof *ifc->GH);
+    if (!ifc->GH) return RQ_ERR_NOMEM;
+    return rq_plant_receptance(st->plant, ifc->nH, ifc->H, ncol, cols, st->nh, omega, ifc->GH, ifc->nH, nthreads,
+                               NULL, bad, NULL);
 }
 
 static size_t count_ports(const rq_rt_study *st)
@@ -77,7 +95,7 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     *out = NULL;
     rq_interface *ifc = rq_calloc(1, sizeof *ifc);
     if (!ifc) return RQ_ERR_NOMEM;
-    size_t maxp = count_ports(st) + 1, maxl = 1, maxs = 2 * st->nseats + 3 * rq_study_nsta(st) + 1;
+    size_t maxp = count_ports(st) + 1, maxl = 1, maxs = 2 * st->nseats + 3 * st->nstations + 1;
     for (size_t h = 0; h < st->nh; h++) maxl += st->h[h].nf;
     ifc->P = rq_malloc_array(maxp, sizeof *ifc->P);
     ifc->Pout = rq_malloc_array(maxp, sizeof *ifc->Pout);
@@ -101,7 +119,7 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
             }
         }
     }
-    for (size_t k = 0; k < rq_study_nsta(st); k++)
+    for (size_t k = 0; k < st->nstations; k++)
         for (int a = 0; a < 3; a++) {
             long o = st->station[k].out[a];
             if (o >= 0 && ifc->sidx[o] < 0) {
@@ -140,6 +158,7 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     size_t bad = 0;
     rc = rq_plant_receptance(pl, nr, rows, ncol, cols, st->nh, omega, ifc->G, nr, nthreads, &ifc->plant_rcond, &bad,
                               &ifc->plan);
+    if (rc == RQ_OK && st->nsta_hidden) rc = hidden_receptance(st, ifc, ncol, cols, omega, nthreads, &bad);
     rq_free(rows);
     rq_free(cols);
     rq_free(omega);
@@ -180,6 +199,26 @@ static size_t max_outputs(const rq_rt_study *st)
             }
     }
     return m;
+}
+
+/* The hidden stations' accelerations at harmonic h: y = GH_L f - GH_P (Z u). */
+static void hidden_outputs(const rq_rt_study *st, const rq_interface *ifc, size_t h, double omega, const rq_cplx *Zu,
+                           rq_cplx *sta)
+{
+    size_t nP = ifc->nP, nH = ifc->nH, i = 0;
+    const rq_cplx *G = ifc->GH + h * nH * (nP + ifc->nL), *f = ifc->f + h * ifc->nL;
+    for (size_t k = st->nstations; k < rq_study_nsta(st); k++)
+        for (int a = 0; a < 3; a++) {
+            if (st->station[k].out[a] < 0) {
+                sta[(size_t)a + 3 * (h + k * st->nh)] = 0;
+                continue;
+            }
+            rq_cplx y = 0;
+            for (size_t j = 0; j < ifc->nL; j++) y += G[i + (nP + j) * nH] * f[j];
+            for (size_t j = 0; j < nP; j++) y -= G[i + j * nH] * Zu[j];
+            sta[(size_t)a + 3 * (h + k * st->nh)] = -omega * omega * y;
+            i++;
+        }
 }
 
 rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t conf, const unsigned char *occ,
@@ -241,11 +280,12 @@ rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t
             if (out->floor_z)
                 out->floor_z[h + s * st->nh] = sn->at.nports == 1 ? -omega * omega * work[0] : 0;
         }
-        for (size_t k = 0; out->sta && k < rq_study_nsta(st); k++)
+        for (size_t k = 0; out->sta && k < st->nstations; k++)
             for (int a = 0; a < 3; a++) {
                 long o = st->station[k].out[a];
                 out->sta[(size_t)a + 3 * (h + k * st->nh)] = o >= 0 ? -omega * omega * ys[ifc->sidx[o]] : 0;
             }
+        if (out->sta && ifc->nH) hidden_outputs(st, ifc, h, omega, Zu, out->sta);
     }
     rc = RQ_OK;
 done:

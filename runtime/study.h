@@ -84,7 +84,9 @@ typedef struct rq_rt_station {
  * acceleration is the seat's rated one (from surface), the seat's floor
  * (from floor: the floor x and y the seat rates, z at the seat's floor
  * port) or plant outputs (a hidden station st->station[sta], sta >=
- * nstations, evaluated with the named stations). */
+ * nstations, evaluated with the named stations); a point offset r from a
+ * plant node moves with it rigidly, a = a_N + (d^2 theta_N / dt^2) x r
+ * (small rotations). */
 enum { RQ_CP_BACKREST, RQ_CP_FEET, RQ_CP_HANDS, RQ_CP_COUNT };
 enum { RQ_CP_FROM_SURFACE, RQ_CP_FROM_FLOOR, RQ_CP_FROM_OUTPUTS };
 typedef struct rq_rt_contact {
@@ -94,6 +96,9 @@ typedef struct rq_rt_contact {
     size_t sta;        /* RQ_CP_FROM_OUTPUTS: its station */
     int axis[3];       /* axes rated */
     char *source;      /* "surface", "floor", the plant node, or "channels" */
+    int has_offset;    /* node: N with offset: a point rigidly offset from N */
+    double offset[3];  /* m, from N */
+    size_t sta_rot;    /* with an offset: the station of N.rx, N.ry, N.rz */
 } rq_rt_contact;
 
 /* "backrest", "feet", "hands" (runtime/contact.c). */
@@ -201,6 +206,13 @@ struct rq_interface {
     rq_cplx *f;       /* per harmonic, nL load amplitudes */
     double plant_rcond;
     struct rq_frf_plan *plan; /* the plant's frequency-response plan (its poles) */
+    /* the contact points' hidden stations (rq_study_nsta > nstations): their
+     * outputs' receptances apart from G, so that the seats' and named
+     * stations' numbers are the same bits with or without them, and the
+     * overall rating's enumeration does not carry them */
+    size_t nH;
+    size_t *H;        /* plant output index of each, station-major, rated axes in order */
+    rq_cplx *GH;      /* per harmonic nH x (nP + nL), ld nH */
 };
 
 

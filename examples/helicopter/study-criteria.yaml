@@ -3,15 +3,17 @@ kind: study
 name: example-helicopter-criteria
 doc: >
   The example study (study.yaml: the same plant, loads, seats and
-  configurations) with two stations rated without an occupant - the pilots'
-  cockpit floor (node CKPT1) and the instrument panel (the nose node n1, x
-  and z) - and the per-harmonic levels of every seat and station against
-  the ILLUSTRATIVE criteria of
+  configurations) with three stations rated without an occupant - the
+  pilots' cockpit floors (nodes CKPT1, CKPT2) and the instrument panel (the
+  nose node n1, x and z) - every contact point of the seated body
+  (seats-contacts.yaml: backrest, feet on the floor, the pilots' feet on the
+  pedals and right hand on the cyclic grip), and the per-harmonic levels of
+  every seat and station against the ILLUSTRATIVE criteria of
   examples/criteria/illustrative-vibration-limits.yaml (not a standard;
   docs/criteria.md).  rotor: 1/rev = N_b/rev / 5 (297 rpm), 5 blades.
 plant: plant.yaml
 loads: loads.yaml
-seatmap: seats.yaml
+seatmap: seats-contacts.yaml
 params:
   f_target: 24.75   # N_b/rev, Hz: the paper's tuning of the MSA and the MVA
   m_msa: 15.0       # tuning mass per strut, kg
