@@ -2,10 +2,12 @@
 # helicopter with contact points on every seat (backrest rigid on the seat
 # surface, feet on the floor) and on CKPT1 the hands on a grip (node n1,
 # also a station so that its acceleration is in results.json) and the feet
-# on pedals (n1, z only):
+# on pedals (n1, z only), on CKPT2 the hands on a grip rigidly offset from
+# node CKPT2 (its translations and rotations also stations):
 # - the hands' a_hv equals sqrt(sum over axes |Wh(f)|^2 |a|^2 / 2) with Wh
 #   computed here from ISO 5349-1's filter parameters (f1 = 10^0.8, f2 =
-#   10^3.1, f3 = f4 = 100/(2 pi) Hz, Q4 = 0.64), to 1e-12;
+#   10^3.1, f3 = f4 = 100/(2 pi) Hz, Q4 = 0.64), to 1e-12; at the offset
+#   grip with a = a_N + alpha x r from the node's stations, to 1e-10;
 # - the backrest uses Wc, Wd, Wd with k 0.8, 0.5, 0.4 and the feet Wk with
 #   0.25, 0.25, 0.4 (ISO 2631-1 Table 1; weightings from Annex A's
 #   parameters, computed here), to 1e-12;
@@ -36,12 +38,17 @@ s = open(p).read()
 s = s.replace("{name: CKPT1, role: crew, floor: CKPT1, at: [1.5, 0.55]}",
               "{name: CKPT1, role: crew, floor: CKPT1, at: [1.5, 0.55], "
               "contacts: {hands: {node: n1}, feet: {channels: {z: n1.z}}}}")
+s = s.replace("{name: CKPT2, role: crew, floor: CKPT2, at: [1.5, -0.55]}",
+              "{name: CKPT2, role: crew, floor: CKPT2, at: [1.5, -0.55], "
+              "contacts: {hands: {node: CKPT2, offset: [-0.35, 0.1, 0.65]}}}")
 open(p, "w").write(s)
 PY
 cat >> "$H/study.yaml" <<'YAML'
 stations:
   - {name: grip, node: n1}
   - {name: floor1, node: CKPT1}
+  - {name: n2t, node: CKPT2}
+  - {name: n2r, channels: {x: CKPT2.rx, y: CKPT2.ry, z: CKPT2.rz}}
 YAML
 "$R" run "$H/study.yaml" -o "$T/i" --no-report > /dev/null || fail "run"
 "$R" run "$H/study.yaml" -o "$T/m" --no-report --monolithic > /dev/null || fail "run --monolithic"
@@ -89,7 +96,8 @@ worst = 0
 for cname, conf in d["configurations"].items():
     for sname, s in conf["seats"].items():
         c = s["contacts"]
-        assert sorted(c) == (["backrest", "feet", "hands"] if sname == "CKPT1" else ["backrest", "feet"]), (sname, c)
+        assert sorted(c) == (["backrest", "feet", "hands"] if sname in ("CKPT1", "CKPT2") else ["backrest", "feet"]), \
+            (sname, c)
         for point, cp in c.items():
             for ax, fk in cp["factors"].items():
                 assert (fk["weighting"], fk["k"]) == FACT[point][ax], (point, ax, fk)
@@ -115,6 +123,18 @@ for cname, conf in d["configurations"].items():
             for ax in "xyz":
                 close(h["a_hw"][ax], W("Wh", f) * abs(acc(g, ax)) / math.sqrt(2), 1e-12, ("a_hw", ax))
         else:
+            if sname == "CKPT2":
+                # the grip offset r from CKPT2: a = a_N + alpha x r
+                tN, rN, r = conf["stations"]["n2t"], conf["stations"]["n2r"], (-0.35, 0.1, 0.65)
+                aN = [acc(tN, ax) for ax in "xyz"]
+                al = [acc(rN, ax) for ax in "xyz"]
+                ag = [aN[0] + al[1] * r[2] - al[2] * r[1], aN[1] + al[2] * r[0] - al[0] * r[2],
+                      aN[2] + al[0] * r[1] - al[1] * r[0]]
+                ref = math.sqrt(sum(W("Wh", f) ** 2 * abs(a) ** 2 / 2 for a in ag))
+                close(c["hands"]["a_hv"], ref, 1e-10, (cname, "offset grip a_hv"))
+                worst_off = max(globals().get("worst_off", 0), abs(c["hands"]["a_hv"] - ref) / ref)
+                assert abs(c["hands"]["a_hv"] - math.sqrt(sum(W("Wh", f) ** 2 * abs(a) ** 2 / 2 for a in aN))) > 1e-6 * ref, \
+                    "the offset changes nothing"
             for ax in "xyz":
                 wn, k = FACT["feet"][ax]
                 a = acc(s, ax) if ax != "z" else None
@@ -151,8 +171,8 @@ for r in csv.DictReader(open(t + "/i/contacts.csv")):
         cp = s["contacts"][r["point"]]
         assert float(r["value"]) == cp["a_hv" if r["point"] == "hands" else "a_v"], r
     n += 1
-assert n == len(d["configurations"]) * (10 * 4 + 1), n
-print("a_hv against the closed form: %.3g (relative)" % worst)
+assert n == len(d["configurations"]) * (10 * 4 + 2), n
+print("a_hv against the closed form: %.3g, at the offset grip %.3g (relative)" % (worst, worst_off))
 PY
 grep -q '^contacts.csv ' "$T/i/.rideq-manifest" || fail "contacts.csv not in the manifest"
 
@@ -193,7 +213,7 @@ seats:
   - {name: CBN2L, role: passenger, floor: CBN2L}
 YAML
 for k in rigid empty; do
-    sed "s/seatmap: seats.yaml/seatmap: seats-$k.yaml/" "$H/study.yaml" | grep -v '^  - {name: \(grip\|floor1\)' | grep -v '^stations:' > "$H/study-$k.yaml"
+    sed -e "s/seatmap: seats.yaml/seatmap: seats-$k.yaml/" -e '/^stations:/,$d' "$H/study.yaml" > "$H/study-$k.yaml"
     "$R" run "$H/study-$k.yaml" -o "$T/$k" --no-report > /dev/null || fail "run $k"
     "$R" run "$H/study-$k.yaml" -o "$T/$k-m" --no-report --monolithic > /dev/null || fail "run $k --monolithic"
 done
