@@ -1,0 +1,7 @@
+rideq: 1
+kind: seatmap
+seat: {use: ../../../examples/seats/paper-seat-pan.yaml, floor: floor, surface: pan}
+occupant: {use: ../../../examples/occupants/wan-schimmels-on-cushion.yaml, port: seat}
+rating: {node: pan, posture: seated, location: seat, axes: [x, y, z]}
+seats:
+  - {name: CKPT1, role: crew, floor: CKPT1, contacts: {hands: {node: CKPT9}}}

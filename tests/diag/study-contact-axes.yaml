@@ -1,0 +1,8 @@
+rideq: 1
+kind: study
+plant: ../../examples/helicopter/plant.yaml
+loads: ../../examples/helicopter/loads.yaml
+seatmap: data/seats-axes.yaml
+configurations:
+  baseline: {}
+
