@@ -2,10 +2,13 @@
  * criteria.c — `kind: criteria` (issue 16; docs/criteria.md): vibration
  * limits per station class (crew, passenger, station), per axis, per
  * harmonic order (of 1/rev or of the blade passage N_b/rev) or per
- * frequency band [from, to) Hz, in g or m/s^2 (peak).  A study names one
- * (`criteria: FILE`, with `rotor: {frequency, blades}` when the limits are
- * per order); they are resolved here to one limit per class, harmonic and
- * axis of the study (rq_rt_criteria), a harmonic-order limit before a band.
+ * frequency band [from, to) Hz (flat, or `constant: velocity`: rising in
+ * proportion to frequency from its value at `from`), in g or m/s^2 (peak).
+ * A study names one or more (`criteria: FILE` or a list, with `rotor:
+ * {frequency, blades}` when the limits are per order); they are resolved
+ * here to one limit per class, harmonic and axis of the study
+ * (rq_rt_criteria), a harmonic-order limit before a band within a file, the
+ * strictest of the files.
  */
 #include <math.h>
 #include <stdio.h>
@@ -57,13 +60,27 @@ static int criteria_build(rq_session *s, const rq_doc *doc, rq_rt_study *st, dou
     double unit = un && !strcmp(un->text, "g") ? RQ_CRIT_G : 1.0;
     int bad = 0;
     rq_rt_criteria *cr = NULL;
+    double *lim_f = NULL; /* this file's limits; merged into st->crit's at the end */
+    int has_f[RQ_CRIT_NCLASS] = {0};
     if (st) {
-        cr = rq_calloc(1, sizeof *cr);
-        if (!cr) return -1;
-        cr->limit = rq_calloc(RQ_CRIT_NCLASS * st->nh * 3 + 1, sizeof *cr->limit);
-        cr->name = rq_strdup(doc->name ? doc->name : "criteria");
-        st->crit = cr;
-        if (!cr->limit || !cr->name) {
+        const char *dname = doc->name ? doc->name : "criteria";
+        if (!st->crit) {
+            cr = rq_calloc(1, sizeof *cr);
+            if (!cr) return -1;
+            st->crit = cr;
+            cr->limit = rq_calloc(RQ_CRIT_NCLASS * st->nh * 3 + 1, sizeof *cr->limit);
+            cr->name = rq_strdup(dname);
+        } else { /* a further file: "first + second" */
+            cr = st->crit;
+            size_t n = strlen(cr->name) + strlen(dname) + 4;
+            char *nm = rq_malloc(n);
+            if (nm) snprintf(nm, n, "%s + %s", cr->name, dname);
+            rq_free(cr->name);
+            cr->name = nm;
+        }
+        lim_f = rq_calloc(RQ_CRIT_NCLASS * st->nh * 3 + 1, sizeof *lim_f);
+        if (!cr->limit || !cr->name || !lim_f) {
+            rq_free(lim_f);
             s->oom = 1;
             return -1;
         }
@@ -111,12 +128,13 @@ static int criteria_build(rq_session *s, const rq_doc *doc, rq_rt_study *st, dou
                 rq_diag_note(s, rq_error(s, at, "criteria", "the criteria give limits per harmonic order: the study "
                                                             "needs its rotor"),
                              "add 'rotor: {frequency: HZ_OF_1_PER_REV, blades: N_B}' to the study");
+                rq_free(lim_f);
                 return -1;
             }
             double f = order * (bp ? blades : 1) * f_rev;
             for (size_t h = 0; h < st->nh; h++)
                 if (fabs(st->h[h].f_hz - f) <= 1e-6 * f)
-                    for (int a = 0; a < 3; a++) cr->limit[(size_t)a + 3 * (h + st->nh * (size_t)ci)] = lim[a];
+                    for (int a = 0; a < 3; a++) lim_f[(size_t)a + 3 * (h + st->nh * (size_t)ci)] = lim[a];
         }
         /* per band [from, to) Hz, where no order limit applies */
         for (size_t j = 0; bs && j < bs->n; j++) {
@@ -154,18 +172,82 @@ static int criteria_build(rq_session *s, const rq_doc *doc, rq_rt_study *st, dou
                 bad++;
                 continue;
             }
+            /* constant: velocity - the limit given holds at `from` and rises
+             * with frequency above it, L(f) = L f / from (a constant peak
+             * velocity L / (2 pi from)) */
+            const rq_node *cn = rq_map_get(e, "constant");
+            int vel = cn && !strcmp(cn->text, "velocity");
+            if (vel && !(lo > 0)) {
+                rq_error(s, fn->span, "range", "a constant-velocity band starts above 0 Hz (its limit holds at 'from')");
+                bad++;
+                continue;
+            }
             if (!st) continue;
             for (size_t h = 0; h < st->nh; h++) {
                 double f = st->h[h].f_hz;
                 if (!(f >= lo && f < hi)) continue;
-                double *L = cr->limit + 3 * (h + st->nh * (size_t)ci);
+                double *L = lim_f + 3 * (h + st->nh * (size_t)ci);
                 if (L[0] || L[1] || L[2]) continue; /* an order limit applies */
-                for (int a = 0; a < 3; a++) L[a] = lim[a];
+                for (int a = 0; a < 3; a++) L[a] = vel ? lim[a] * (f / lo) : lim[a];
             }
         }
-        if (cr) cr->has_class[ci] = 1;
+        has_f[ci] = 1;
+    }
+    if (cr) {
+        /* several files: the strictest limit of each class, harmonic and axis */
+        for (size_t i = 0; i < RQ_CRIT_NCLASS * st->nh * 3; i++)
+            if (lim_f[i] > 0) cr->limit[i] = cr->limit[i] > 0 ? fmin(cr->limit[i], lim_f[i]) : lim_f[i];
+        for (int c = 0; c < RQ_CRIT_NCLASS; c++) cr->has_class[c] |= has_f[c];
+        rq_free(lim_f);
     }
     return bad ? -1 : 0;
+}
+
+/* The classes of the points of st: 1 for each the study has (crew,
+ * passenger seats, stations). */
+static void classes_present(const rq_rt_study *st, int have[RQ_CRIT_NCLASS])
+{
+    for (int c = 0; c < RQ_CRIT_NCLASS; c++) have[c] = 0;
+    for (size_t i = 0; i < st->nseats; i++) have[st->seat[i].crew ? RQ_CRIT_CREW : RQ_CRIT_PASSENGER] = 1;
+    if (st->nstations) have[RQ_CRIT_STATION] = 1;
+}
+
+/* Every class the criteria of file doc give must have a point in the
+ * study (a class without one is a warning); none at all is an error:
+ * nothing would be rated. */
+static int check_classes(rq_session *s, const rq_doc *doc, const rq_rt_study *st, rq_span at)
+{
+    const rq_node *cls = rq_map_get(doc->root, "classes");
+    int have[RQ_CRIT_NCLASS], used = 0;
+    classes_present(st, have);
+    const char *cands[RQ_CRIT_NCLASS];
+    size_t nc = 0;
+    for (int c = 0; c < RQ_CRIT_NCLASS; c++)
+        if (have[c]) cands[nc++] = rq_criteria_class_name(c);
+    for (size_t i = 0; i < cls->n; i++) {
+        int ci = 0;
+        while (ci < RQ_CRIT_NCLASS && strcmp(rq_criteria_class_name(ci), cls->pairs[i].key->text) != 0) ci++;
+        if (ci < RQ_CRIT_NCLASS && have[ci]) used = 1;
+    }
+    if (used) {
+        for (size_t i = 0; i < cls->n; i++) {
+            int ci = 0;
+            while (ci < RQ_CRIT_NCLASS && strcmp(rq_criteria_class_name(ci), cls->pairs[i].key->text) != 0) ci++;
+            if (ci < RQ_CRIT_NCLASS && !have[ci])
+                rq_warning(s, cls->pairs[i].key->span, "criteria-class",
+                           "class %s: the study has no %s, so these limits rate nothing", cls->pairs[i].key->text,
+                           ci == RQ_CRIT_STATION ? "stations" : ci == RQ_CRIT_CREW ? "crew seat" : "passenger seat");
+        }
+        return 0;
+    }
+    for (size_t i = 0; i < cls->n; i++) {
+        rq_diag *d = rq_error(s, cls->pairs[i].key->span, "criteria-class",
+                              "class %s: no seat or station of the study has it, and no other class of the criteria "
+                              "applies", cls->pairs[i].key->text);
+        rq_diag_suggest(s, d, cls->pairs[i].key->text, cands, nc);
+        rq_diag_context(s, d, at, "the study names the criteria here");
+    }
+    return -1;
 }
 
 int rq_criteria_load(rq_session *s, rq_rt_study *st, const rq_doc *sd)
@@ -190,10 +272,21 @@ int rq_criteria_load(rq_session *s, rq_rt_study *st, const rq_doc *sd)
             }
         }
     }
-    rq_doc *doc = rq_doc_load(s, cn->text, "criteria", NULL, NULL, cn->span);
-    if (!doc) return -1;
-    int rc = criteria_build(s, doc, st, f_rev, blades, cn->span);
-    rq_scope_warn_unused(s, doc->scope);
+    /* one file or a list: the strictest limit of all applies */
+    size_t nf = cn->type == RQ_SEQ ? cn->n : 1;
+    int rc = 0;
+    for (size_t i = 0; i < nf; i++) {
+        const rq_node *fnode = cn->type == RQ_SEQ ? cn->items[i] : cn;
+        rq_doc *doc = rq_doc_load(s, fnode->text, "criteria", NULL, NULL, fnode->span);
+        if (!doc) {
+            rc = -1;
+            continue;
+        }
+        if (criteria_build(s, doc, st, f_rev, blades, fnode->span) != 0 ||
+            check_classes(s, doc, st, fnode->span) != 0)
+            rc = -1;
+        rq_scope_warn_unused(s, doc->scope);
+    }
     return rc;
 }
 

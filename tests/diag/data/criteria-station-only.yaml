@@ -1,0 +1,7 @@
+rideq: 1
+kind: criteria
+unit: g
+classes:
+  station:
+    bands:
+      - {from: 0, to: 100, z: 1}
