@@ -200,6 +200,11 @@ rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o_in, rq_
         snprintf(err, errlen, "the study has no configuration %ld", o->conf);
         return RQ_ERR_INPUT;
     }
+    if (st->pi_point != RQ_PI_SEAT) { /* rating: {pi: ...} (issue 16): the enumeration rates the seat surface */
+        snprintf(err, errlen, "the overall rating sums the seat surface's a_v; the study's rating asks for another "
+                              "point value (pi:)");
+        return RQ_ERR_INPUT;
+    }
     double t0 = rq_enum_now();
     unsigned char *want = rq_calloc(st->nconf + 1, 1);
     if (!want) {
