@@ -120,6 +120,8 @@ static rq_status rate_contact(const rq_results *r, size_t c, size_t i, rq_cplx *
     }
     rq_weighting w[3];
     double k[3];
+    rq_cplx *keep = cr->cacc + 3 * st->nh * i;
+    for (size_t j = 0; j < 3 * st->nh; j++) keep[j] = ct->axis[j % 3] ? acc[j] : 0;
     for (int a = 0; a < 3; a++)
         if (rq_contact_factor(st, ct->point, a, &w[a], &k[a], NULL) != RQ_OK) k[a] = 0;
     return rate(st, acc, ct->axis, w, k, out->a_w, &out->a_v);

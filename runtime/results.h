@@ -53,6 +53,7 @@ typedef struct rq_conf_result {
     rq_cplx *floor_z;             /* nseats * nh: floor z at the seat's floor port */
     struct rq_contact_result *contact; /* st->ncontacts */
     struct rq_seat_contact *sc;   /* nseats */
+    rq_cplx *cacc;                /* st->ncontacts * 3 * nh: each contact point's acceleration */
 } rq_conf_result;
 
 struct rq_results {

@@ -161,6 +161,7 @@ void rq_results_free(rq_results *r)
         rq_free(r->conf[c].floor_z);
         rq_free(r->conf[c].contact);
         rq_free(r->conf[c].sc);
+        rq_free(r->conf[c].cacc);
         rq_free(r->conf[c].failure);
         rq_free(r->conf[c].health);
         rq_free(r->conf[c].band_pi);
@@ -265,11 +266,12 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
         cr->floor_z = rq_calloc(st->nh * st->nseats + 1, sizeof *cr->floor_z);
         cr->contact = rq_calloc(st->ncontacts + 1, sizeof *cr->contact);
         cr->sc = rq_calloc(st->nseats + 1, sizeof *cr->sc);
+        cr->cacc = rq_calloc(3 * st->nh * st->ncontacts + 1, sizeof *cr->cacc);
         if (st->rating.purpose == RQ_PURPOSE_HEALTH && !(cr->health = rq_calloc(st->nseats + 1, sizeof *cr->health))) {
             rc = RQ_ERR_NOMEM;
             goto fail;
         }
-        if (!cr->seat || !cr->acc || !cr->sta || !cr->floor_z || !cr->contact || !cr->sc) {
+        if (!cr->seat || !cr->acc || !cr->sta || !cr->floor_z || !cr->contact || !cr->sc || !cr->cacc) {
             rc = RQ_ERR_NOMEM;
             goto fail;
         }

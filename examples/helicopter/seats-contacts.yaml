@@ -16,11 +16,6 @@ doc: >
 seat: {use: ../seats/paper-seat-pan.yaml, floor: floor, surface: pan}
 occupant: {use: ../occupants/wan-schimmels-on-cushion.yaml, port: seat}
 rating: {node: pan, posture: seated, location: seat, axes: [x, y, z]}
-params:
-  pedal_dx: -0.8
-  pedal_dz: 0.1
-  grip_dx: -0.35
-  grip_dz: 0.65
 contacts:
   backrest: {from: surface}
   feet: {from: floor}
@@ -30,15 +25,15 @@ seats:
     floor: CKPT1
     at: [1.5, 0.55]
     contacts:
-      feet: {node: CKPT1, offset: [pedal_dx, 0, pedal_dz]}
-      hands: {node: CKPT1, offset: [grip_dx, 0, grip_dz]}
+      feet: {node: CKPT1, offset: [-0.8, 0, 0.1]}
+      hands: {node: CKPT1, offset: [-0.35, 0, 0.65]}
   - name: CKPT2
     role: crew
     floor: CKPT2
     at: [1.5, -0.55]
     contacts:
-      feet: {node: CKPT2, offset: [pedal_dx, 0, pedal_dz]}
-      hands: {node: CKPT2, offset: [grip_dx, 0, grip_dz]}
+      feet: {node: CKPT2, offset: [-0.8, 0, 0.1]}
+      hands: {node: CKPT2, offset: [-0.35, 0, 0.65]}
   - {name: CBN1R, role: passenger, floor: CBN1R, at: [3.0, 0.6]}
   - {name: CBN1L, role: passenger, floor: CBN1L, at: [3.0, -0.6]}
   - {name: CBN2R, role: passenger, floor: CBN2R, at: [4.0, 0.6]}

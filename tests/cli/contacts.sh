@@ -114,6 +114,13 @@ for cname, conf in d["configurations"].items():
             assert sorted(fw) == ["z"] and c["feet"]["channels"] == {"z": "n1.z"}
             g = conf["stations"]["grip"]
             close(fw["z"], 0.4 * W("Wk", f) * abs(acc(g, "z")) / math.sqrt(2), 1e-12, "pedals")
+            # a contact point's levels: the polar form of its acceleration (here the station's, the same outputs)
+            assert sorted(c["feet"]["levels"]) == ["z"]
+            assert abs(c["feet"]["levels"]["z"]["peak"][0] - abs(acc(g, "z"))) <= 1e-12 * abs(acc(g, "z"))
+            for ax in "xyz":
+                lv = c["hands"]["levels"][ax]
+                close(lv["peak"][0], abs(acc(g, ax)), 1e-12, ("hands level", ax))
+                close(lv["peak_g"][0], abs(acc(g, ax)) / 9.80665, 1e-12, ("hands level g", ax))
             # hands on the grip: a_hv = sqrt(sum |Wh|^2 |a|^2 / 2)
             h = c["hands"]
             assert h["from"] == "plant" and h["channels"] == {"x": "n1.x", "y": "n1.y", "z": "n1.z"}
