@@ -18,8 +18,8 @@ STUDY = "examples/helicopter/study.yaml"
 # read from res.json() only: the rotor-speed band's worst case, the
 # per-harmonic levels and criteria verdicts (the polar form of
 # "acceleration" and its ratios to limits; tests/cli/harmonic_levels.sh,
-# criteria.sh)
-JSON_ONLY = {"band_worst", "levels", "criteria"}
+# criteria.sh), the SEAT value and the contact points (tests/cli/contacts.sh)
+JSON_ONLY = {"band_worst", "levels", "criteria", "seat_value", "contacts", "a_v_total"}
 
 
 def seat_json(s):
