@@ -46,6 +46,8 @@ void rq_interface_free(rq_interface *ifc)
     rq_free(ifc->sidx);
     rq_free(ifc->G);
     rq_free(ifc->f);
+    rq_free(ifc->H);
+    rq_free(ifc->GH);
     rq_frf_plan_free(ifc->plan);
     rq_free(ifc);
 }
@@ -60,6 +62,22 @@ static void add_P(rq_interface *ifc, const rq_rt_attach *a)
         ifc->Pout[ifc->nP] = a->pout[k];
         ifc->P[ifc->nP++] = c;
     }
+}
+
+/* The hidden stations' receptances GH (rq_interface, runtime/study.h). */
+static rq_status hidden_receptance(const rq_rt_study *st, rq_interface *ifc, size_t ncol, const size_t *cols,
+                                   const double *omega, int nthreads, size_t *bad)
+{
+    ifc->H = rq_malloc_array(3 * st->nsta_hidden + 1, sizeof *ifc->H);
+    if (!ifc->H) return RQ_ERR_NOMEM;
+    for (size_t k = st->nstations; k < rq_study_nsta(st); k++)
+        for (int a = 0; a < 3; a++)
+            if (st->station[k].out[a] >= 0) ifc->H[ifc->nH++] = (size_t)st->station[k].out[a];
+    if (!ifc->nH) return RQ_OK;
+    ifc->GH = rq_calloc(ifc->nH * ncol * (st->nh ? st->nh : 1), sizeof *ifc->GH);
+    if (!ifc->GH) return RQ_ERR_NOMEM;
+    return rq_plant_receptance(st->plant, ifc->nH, ifc->H, ncol, cols, st->nh, omega, ifc->GH, ifc->nH, nthreads,
+                               NULL, bad, NULL);
 }
 
 static size_t count_ports(const rq_rt_study *st)
@@ -183,6 +201,7 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
     size_t bad = 0;
     rc = rq_plant_receptance(pl, nr, rows, ncol, cols, st->nh, omega, ifc->G, nr, nthreads, &ifc->plant_rcond, &bad,
                               &ifc->plan);
+    if (rc == RQ_OK && st->nsta_hidden) rc = hidden_receptance(st, ifc, ncol, cols, omega, nthreads, &bad);
     rq_free(rows);
     rq_free(cols);
     rq_free(omega);
@@ -191,8 +210,10 @@ rq_status rq_interface_new(const rq_rt_study *st, int nthreads, rq_interface **o
             rq_cplx *G = ifc->G + h * nr * ncol;
             if (ifc->Pout[i] == RQ_IFC_NONE)
                 for (size_t j = 0; j < ncol; j++) G[i + j * nr] = 0;
-            if (ifc->P[i] == RQ_IFC_NONE)
+            if (ifc->P[i] == RQ_IFC_NONE) {
                 for (size_t j = 0; j < nr; j++) G[j + i * nr] = 0;
+                for (size_t j = 0; j < ifc->nH; j++) ifc->GH[j + i * ifc->nH + h * ifc->nH * ncol] = 0;
+            }
         }
     if (rc != RQ_OK) {
         if (rc == RQ_ERR_NUMERIC)
@@ -377,6 +398,31 @@ static rq_status hoc_solve(const rq_rt_study *st, const rq_interface *ifc, size_
     return RQ_OK;
 }
 
+/* The hidden stations' accelerations at harmonic h: y = GH_L f - GH_P (Z u)
+ * + GH_A f_A, the last term for the forces of harmonic optimal control (w,
+ * its nA actuators' forces at w->a0 + w->nSn), which enter the plant
+ * directly rather than through Z. */
+static void hidden_outputs(const rq_rt_study *st, const rq_interface *ifc, size_t h, double omega, const rq_cplx *Zu,
+                           const hoc_work *w, rq_cplx *sta)
+{
+    const rq_cplx *fa = w->a0 + w->nSn;
+    size_t nP = ifc->nP, nH = ifc->nH, i = 0;
+    const rq_cplx *G = ifc->GH + h * nH * (nP + ifc->nL), *f = ifc->f + h * ifc->nL;
+    for (size_t k = st->nstations; k < rq_study_nsta(st); k++)
+        for (int a = 0; a < 3; a++) {
+            if (st->station[k].out[a] < 0) {
+                sta[(size_t)a + 3 * (h + k * st->nh)] = 0;
+                continue;
+            }
+            rq_cplx y = 0;
+            for (size_t j = 0; j < ifc->nL; j++) y += G[i + (nP + j) * nH] * f[j];
+            for (size_t j = 0; j < nP; j++) y -= G[i + j * nH] * Zu[j];
+            for (size_t j = 0; j < w->nA; j++) y += G[i + w->ach[j] * nH] * fa[j];
+            sta[(size_t)a + 3 * (h + k * st->nh)] = -omega * omega * y;
+            i++;
+        }
+}
+
 rq_status rq_eval_coupled(const rq_rt_study *st, const rq_interface *ifc, size_t conf, const unsigned char *occ,
                           rq_eval_out *out, char *err, size_t errlen)
 {
@@ -446,12 +492,15 @@ rq_status rq_eval_coupled_hoc(const rq_rt_study *st, const rq_interface *ifc, si
                 goto done;
             }
             acc[2] = y[sn->rate_out] * rq_jw_pow(omega, 2 - sn->rate_order);
+            if (out->floor_z)
+                out->floor_z[h + s * st->nh] = sn->at.nports == 1 ? -omega * omega * work[0] : 0;
         }
         for (size_t k = 0; out->sta && k < st->nstations; k++)
             for (int a = 0; a < 3; a++) {
                 long o = st->station[k].out[a];
                 out->sta[(size_t)a + 3 * (h + k * st->nh)] = o >= 0 ? -omega * omega * ys[ifc->sidx[o]] : 0;
             }
+        if (out->sta && ifc->nH) hidden_outputs(st, ifc, h, omega, Zu, &hw, out->sta);
     }
     rc = RQ_OK;
 done:
@@ -555,7 +604,7 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
         if (a->na * a->ns > mk) mk = a->na * a->ns;
     }
     m->nacol = nact;
-    m->rows = rq_malloc_array(nrow + 2 * st->nseats + 3 * st->nstations + nsens + 1, sizeof *m->rows);
+    m->rows = rq_malloc_array(nrow + 2 * st->nseats + 3 * rq_study_nsta(st) + nsens + 1, sizeof *m->rows);
     m->cols = rq_malloc_array(nrow + nact + nloads + 1, sizeof *m->cols);
     m->K = rq_malloc_array(mk, sizeof *m->K);
     if (!m->rows || !m->cols || !m->K || hoc_init(&m->hw, st, conf, 1, 0) != RQ_OK) return RQ_ERR_NOMEM;
@@ -568,7 +617,7 @@ static rq_status mono_init(mono *m, const rq_rt_study *st, size_t conf, const un
     for (size_t s = 0; s < st->nseats; s++)
         for (int a = 0; a < 2; a++)
             if (st->seat[s].floor_out[a] >= 0) m->rows[nrow++] = (size_t)st->seat[s].floor_out[a];
-    for (size_t k = 0; k < st->nstations; k++)
+    for (size_t k = 0; k < rq_study_nsta(st); k++)
         for (int a = 0; a < 3; a++)
             if (st->station[k].out[a] >= 0) m->rows[nrow++] = (size_t)st->station[k].out[a];
     m->srow = nrow;
@@ -744,10 +793,15 @@ static void mono_outputs(const mono *m, size_t h, double omega, rq_eval_out *out
             yv += ss->D[r + q * ss->ldd] * g * up;
         }
         acc[2] = yv * rq_jw_pow(omega, 2 - sn->rate_order);
+        if (out->floor_z) {
+            rq_cplx up = 0;
+            for (size_t j = 0; j < n && mn->a->nports == 1; j++) up += Cout[pbase + j * nrow] * b[j];
+            out->floor_z[h + s * st->nh] = -omega * omega * up;
+        }
         pbase += mn->a->nports;
     }
     /* the stations' rows follow the seats' floor rows */
-    for (size_t k = 0; k < st->nstations; k++)
+    for (size_t k = 0; k < rq_study_nsta(st); k++)
         for (int a = 0; a < 3; a++) {
             if (st->station[k].out[a] < 0) continue;
             rq_cplx d = 0;
