@@ -25,6 +25,7 @@
 #include "front.h"
 #include "la_hess.h"
 #include "matread.h"
+#include "nastran.h"
 #include "net.h"
 #include "plant.h"
 #include "plant_param.h"
@@ -557,18 +558,381 @@ done:
     return rc;
 }
 
+/* ---- NASTRAN modal data (docs/studies.md, "NASTRAN modal data") ------------------- */
+
+/* The error of a NASTRAN reader: at the data file's line and column when
+ * it has them (with the YAML field as context), else at the field. */
+static void nastran_error(rq_session *s, const char *path, const rq_node *at, const char *what, const rq_read_err *e)
+{
+    rq_diag *d;
+    if (e->line > 0) {
+        rq_span sp = {{path, e->line, e->col > 0 ? e->col : 1}, {path, e->line, (e->col > 0 ? e->col : 1) + 1}};
+        d = rq_error(s, sp, "nastran", "%s", e->msg);
+        rq_diag_context(s, d, at->span, "while reading %s", what);
+    } else {
+        d = rq_error(s, at->span, "nastran", "%s: %s", what, e->msg);
+    }
+    read_limit(d, e);
+}
+
+/* A diagonal of an OUTPUT4 matrix for the nm modes: a vector (nm x 1 or
+ * 1 x nm) or a square nm x nm matrix whose off-diagonal entries are zero
+ * to 1e-9 of the largest diagonal one (KHH, MHH of mass-orthogonal modes). */
+static int op4_diagonal(rq_session *s, const char *path, const rq_node *at, const char *what, size_t nm, double *out)
+{
+    rq_op4 m;
+    rq_read_err e = {0, 0, "", 0};
+    rq_status st = rq_op4_read(path, at->text, mat_limit(s), file_limit(s), &m, &e);
+    if (st != RQ_OK) {
+        if (st == RQ_ERR_NOMEM) s->oom = 1;
+        else nastran_error(s, path, at, what, &e);
+        return -1;
+    }
+    int rc = -1;
+    if (m.type >= 3) {
+        rq_error(s, at->span, "nastran", "%s: matrix '%s' is complex (type %d); rideq needs it real", what, m.name, m.type);
+        goto done;
+    }
+    int vec = (m.rows == nm && m.cols == 1) || (m.rows == 1 && m.cols == nm);
+    if (!vec && !(m.rows == nm && m.cols == nm)) {
+        rq_diag *d = rq_error(s, at->span, "dimension", "%s: matrix '%s' is %zu x %zu, expected %zu x 1, 1 x %zu or %zu x %zu (one per mode of the shapes)",
+                              what, m.name, m.rows, m.cols, nm, nm, nm, nm);
+        rq_diag_note(s, d, "the shapes matrix has %zu columns (modes)", nm);
+        goto done;
+    }
+    for (size_t k = 0; k < nm; k++) out[k] = 0;
+    double big = 0;
+    for (size_t k = 0; k < m.nnz; k++)
+        if (vec || m.ri[k] == m.ci[k]) big = fmax(big, fabs(m.re[k]));
+    for (size_t k = 0; k < m.nnz; k++) {
+        if (vec) out[m.rows == 1 ? m.ci[k] : m.ri[k]] = m.re[k];
+        else if (m.ri[k] == m.ci[k]) out[m.ri[k]] = m.re[k];
+        else if (fabs(m.re[k]) > 1e-9 * big) {
+            rq_diag *d = rq_error(s, at->span, "not-diagonal", "%s: matrix '%s' is not diagonal: entry (%zu, %zu) is %.9g",
+                                  what, m.name, m.ri[k] + 1, m.ci[k] + 1, m.re[k]);
+            rq_diag_note(s, d, "generalized mass and stiffness of orthogonal modes are diagonal (to 1e-9 of the largest entry)");
+            goto done;
+        }
+    }
+    rc = 0;
+done:
+    rq_op4_free(&m);
+    return rc;
+}
+
+/* Which modes (0-based) of the nall in the file: `modes: N` the first N,
+ * `modes: [..]` those (1-based numbers: OUTPUT4 columns, punch MODE ids),
+ * none: all.  ids: the file's mode numbers (NULL: 1..nall). */
+static int nastran_modes(rq_session *s, const rq_node *mn, size_t nall, const int *ids, size_t **sel, size_t *nsel)
+{
+    *nsel = !mn ? nall : mn->type == RQ_SEQ ? mn->n : (size_t)(mn->num > 0 ? mn->num : 0);
+    *sel = rq_malloc((*nsel + 1) * sizeof **sel);
+    if (!*sel) {
+        s->oom = 1;
+        return -1;
+    }
+    if (mn && mn->type != RQ_SEQ && *nsel > nall) {
+        rq_error(s, mn->span, "nastran-mode", "%zu modes asked for, the file has %zu", *nsel, nall);
+        return -1;
+    }
+    for (size_t k = 0; k < *nsel; k++) {
+        if (!mn || mn->type != RQ_SEQ) {
+            (*sel)[k] = k;
+            continue;
+        }
+        long want = (long)mn->items[k]->num;
+        size_t j = 0;
+        while (j < nall && (ids ? ids[j] : (int)j + 1) != want) j++;
+        if (j == nall) {
+            if (ids)
+                rq_error(s, mn->items[k]->span, "nastran-mode", "no mode %ld in the file (its %zu modes are numbered %d to %d)",
+                         want, nall, ids[0], ids[nall - 1]);
+            else
+                rq_error(s, mn->items[k]->span, "nastran-mode", "no mode %ld in the file (it has %zu)", want, nall);
+            return -1;
+        }
+        for (size_t i = 0; i < k; i++)
+            if ((*sel)[i] == j) {
+                rq_error(s, mn->items[k]->span, "duplicate", "mode %ld is listed twice", want);
+                return -1;
+            }
+        (*sel)[k] = j;
+    }
+    return 0;
+}
+
+/* The channels of a NASTRAN modal plant: inputs are {grid, component,
+ * name}; the row of each in the data (grid[], comp[] of nrow rows). */
+static int nastran_channels(rq_session *s, const rq_node *inputs, const long *grid, const int *comp, size_t nrow,
+                            const char *where, char **names, size_t *rows)
+{
+    for (size_t c = 0; c < inputs->n; c++) {
+        const rq_node *it = inputs->items[c];
+        if (it->type != RQ_MAP) {
+            rq_diag *d = rq_error(s, it->span, "nastran-channel", "a NASTRAN modal plant's inputs name a grid and component");
+            rq_diag_note(s, d, "write - {name: %s, grid: 1203, component: T3}", it->text ? it->text : "NAME");
+            return -1;
+        }
+        const rq_node *g = rq_map_get(it, "grid"), *cn = rq_map_get(it, "component"), *nn = rq_map_get(it, "name");
+        long gid = (long)g->num;
+        int cc = 0;
+        if (cn) {
+            char buf[16];
+            snprintf(buf, sizeof buf, "%s", cn->text ? cn->text : "");
+            cc = rq_nastran_component(buf);
+        }
+        size_t r = 0, any = 0, scalar = 0;
+        for (; r < nrow; r++) {
+            if (grid[r] != gid) continue;
+            any = 1;
+            scalar = comp[r] == 0;
+            if (comp[r] == cc) break;
+        }
+        if (!any) {
+            rq_diag *d = rq_error(s, g->span, "nastran-grid", "no point %ld in %s", gid, where);
+            size_t k = 0, shown = 0;
+            char list[200] = "";
+            for (; k < nrow && shown < 8; k++)
+                if (!k || grid[k] != grid[k - 1]) {
+                    size_t l = strlen(list);
+                    snprintf(list + l, sizeof list - l, "%s%ld", shown ? ", " : "", grid[k]);
+                    shown++;
+                }
+            rq_diag_note(s, d, "its points: %s%s", list, k < nrow ? ", ..." : "");
+            return -1;
+        }
+        if (r == nrow) {
+            if (!cn) rq_error(s, it->span, "nastran-component", "grid %ld needs a component (T1, T2, T3, R1, R2, R3)", gid);
+            else if (scalar) rq_error(s, cn->span, "nastran-component", "point %ld is a scalar point: it has no component %s", gid, cn->text);
+            else rq_error(s, cn->span, "nastran-component", "point %ld has no component %s in %s", gid, cn->text, where);
+            return -1;
+        }
+        static const char *const cname[7] = {"", "T1", "T2", "T3", "R1", "R2", "R3"};
+        names[c] = nn ? rq_strdup(nn->text) : NULL;
+        if (!nn) {
+            char buf[48];
+            snprintf(buf, sizeof buf, cc ? "G%ld.%s" : "S%ld", gid, cname[cc]);
+            names[c] = rq_strdup(buf);
+        }
+        if (!names[c]) {
+            s->oom = 1;
+            return -1;
+        }
+        for (size_t k = 0; k < c; k++)
+            if (!strcmp(names[k], names[c])) {
+                rq_error(s, (nn ? nn : it)->span, "duplicate", "channel '%s' already exists", names[c]);
+                return -1;
+            }
+        rows[c] = r;
+    }
+    return 0;
+}
+
+/* Frequencies (Hz, nm x 1), mode shapes at the channels (nch x nm),
+ * modal masses (NULL: from 'masses:') and channel names of a `nastran:`
+ * modal source.  Eigenvalues are w^2 in (rad/s)^2; an eigenvalue within
+ * 1e-8 of the largest in magnitude is a rigid-body mode (f = 0). */
+static int modal_nastran(rq_session *s, const rq_doc *doc, const rq_node *src, const rq_node *inputs, rq_matrix *F,
+                         rq_matrix *S, double **mu, char ***names)
+{
+    const rq_node *nas = rq_map_get(src, "nastran");
+    const rq_node *op4 = rq_map_get(nas, "op4"), *pch = rq_map_get(nas, "punch");
+    const rq_node *shn = rq_map_get(nas, "shapes"), *evn = rq_map_get(nas, "eigenvalues"),
+                  *kn = rq_map_get(nas, "stiffness"), *mn = rq_map_get(nas, "masses"), *gn = rq_map_get(nas, "grids");
+    const rq_node *mo = rq_map_get(nas, "modes"), *sub = rq_map_get(nas, "subcase");
+    int rc = -1;
+    size_t nch = inputs->n, nall = 0, nm = 0, nrow = 0, *sel = NULL, *rows = NULL;
+    long *grid = NULL;
+    int *comp = NULL;
+    double *lam = NULL, *mass = NULL;
+    rq_matrix X = {0};
+    rq_pch_modes pm = {0};
+    rq_op4 sh = {0};
+    for (const char *const *k = (const char *const[]){"frequencies", "shapes", NULL}; *k; k++)
+        if (rq_map_get(src, *k)) {
+            rq_diag *d = rq_error(s, rq_map_get(src, *k)->span, "nastran", "'%s:' and 'nastran:' both give the modes", *k);
+            rq_diag_context(s, d, nas->span, "the NASTRAN modal data");
+            return -1;
+        }
+    if (!op4 == !pch) {
+        rq_error(s, nas->span, "nastran", "'nastran:' needs one data file: 'op4:' (OUTPUT4 matrices) or 'punch:' (a .pch file)");
+        return -1;
+    }
+    const rq_node *fnode = op4 ? op4 : pch;
+    const char *path = rq_path_join(s, doc->path, fnode->text);
+    if (!path) return -1;
+    rq_data_file_add(s, path);
+    *names = rq_calloc(nch + 1, sizeof **names);
+    rows = rq_calloc(nch + 1, sizeof *rows);
+    if (!*names || !rows) goto oom;
+    if (pch) {
+        const rq_node *bad[] = {shn, evn, kn, mn, gn};
+        for (size_t k = 0; k < sizeof bad / sizeof *bad; k++)
+            if (bad[k]) {
+                rq_diag *d = rq_error(s, bad[k]->span, "nastran", "a punch file gives the points, eigenvalues and shapes itself");
+                rq_diag_note(s, d, "'shapes:', 'eigenvalues:', 'stiffness:', 'masses:' and 'grids:' are for 'op4:'; a "
+                                   "punch file's modes are taken as mass-normalised unless the modal 'masses:' say otherwise");
+                goto done;
+            }
+        rq_read_err e = {0, 0, "", 0};
+        rq_status st = rq_pch_read_modes(path, sub ? (int)sub->num : 0, mat_limit(s), file_limit(s), &pm, &e);
+        if (st == RQ_ERR_NOMEM) goto oom;
+        if (st != RQ_OK) {
+            nastran_error(s, path, fnode, "the punch file", &e);
+            goto done;
+        }
+        nall = pm.nmodes;
+        nrow = pm.ndof;
+        if (nastran_modes(s, mo, nall, pm.mode, &sel, &nm) ||
+            nastran_channels(s, inputs, pm.grid, pm.comp, nrow, "the punch file", *names, rows))
+            goto done;
+        lam = rq_malloc((nm + 1) * sizeof *lam);
+        if (!lam) goto oom;
+        for (size_t k = 0; k < nm; k++) lam[k] = pm.lambda[sel[k]];
+        S->rows = nch;
+        S->cols = nm;
+        if (!(S->v = rq_malloc((nch * nm + 1) * sizeof *S->v))) goto oom;
+        for (size_t k = 0; k < nm; k++)
+            for (size_t c = 0; c < nch; c++) S->v[c + k * nch] = pm.phi[rows[c] + sel[k] * pm.ndof];
+    } else {
+        if (sub) {
+            rq_error(s, sub->span, "nastran", "'subcase:' is for a punch file; an OUTPUT4 file holds the matrices its DMAP wrote");
+            goto done;
+        }
+        if (!shn || !gn || !evn == !kn) {
+            rq_diag *d = rq_error(s, nas->span, "nastran",
+                                  "an OUTPUT4 modal source needs 'shapes:', 'grids:' and one of 'eigenvalues:' or 'stiffness:'");
+            rq_diag_note(s, d, "shapes: the eigenvector matrix (PHG) with one row per DOF of 'grids:'; eigenvalues: w^2 "
+                               "(a vector or a diagonal matrix); stiffness: the generalized stiffness KHH");
+            goto done;
+        }
+        rq_read_err e = {0, 0, "", 0};
+        rq_status st = rq_op4_read(path, shn->text, mat_limit(s), file_limit(s), &sh, &e);
+        if (st == RQ_ERR_NOMEM) goto oom;
+        if (st != RQ_OK) {
+            nastran_error(s, path, shn, "the mode shapes", &e);
+            goto done;
+        }
+        if (sh.type >= 3) {
+            rq_error(s, shn->span, "nastran", "the mode shapes: matrix '%s' is complex (type %d); rideq reads real modes", sh.name,
+                     sh.type);
+            goto done;
+        }
+        /* the rows: 6 per grid, 1 per scalar point, in the order of grids: */
+        for (size_t k = 0; k < gn->n; k++) nrow += gn->items[k]->type == RQ_MAP ? 1 : 6;
+        if (nrow != sh.rows) {
+            rq_diag *d = rq_error(s, gn->span, "dimension", "'grids:' give %zu rows (6 per grid, 1 per scalar point), matrix '%s' has %zu",
+                                  nrow, sh.name, sh.rows);
+            rq_diag_note(s, d, "list the points in the order of the matrix's rows (the g-set order: by internal sequence)");
+            goto done;
+        }
+        grid = rq_malloc((nrow + 1) * sizeof *grid);
+        comp = rq_malloc((nrow + 1) * sizeof *comp);
+        if (!grid || !comp) goto oom;
+        for (size_t k = 0, r = 0; k < gn->n; k++) {
+            const rq_node *it = gn->items[k];
+            int sp = it->type == RQ_MAP;
+            long id = (long)(sp ? rq_map_get(it, "spoint")->num : it->num);
+            for (size_t j = 0; j < k; j++) {
+                const rq_node *o = gn->items[j];
+                if ((long)(o->type == RQ_MAP ? rq_map_get(o, "spoint")->num : o->num) == id) {
+                    rq_error(s, it->span, "duplicate", "point %ld is listed twice", id);
+                    goto done;
+                }
+            }
+            for (int c = 0; c < (sp ? 1 : 6); c++, r++) grid[r] = id, comp[r] = sp ? 0 : c + 1;
+        }
+        nall = sh.cols;
+        if (nastran_modes(s, mo, nall, NULL, &sel, &nm) ||
+            nastran_channels(s, inputs, grid, comp, nrow, "'grids:'", *names, rows))
+            goto done;
+        double *all = rq_malloc((nall + 1) * sizeof *all), *mall = rq_malloc((nall + 1) * sizeof *mall);
+        lam = rq_malloc((nm + 1) * sizeof *lam);
+        if (mn) mass = rq_malloc((nm + 1) * sizeof *mass);
+        if (!all || !mall || !lam || (mn && !mass)) {
+            rq_free(all);
+            rq_free(mall);
+            goto oom;
+        }
+        int bad = op4_diagonal(s, path, evn ? evn : kn, evn ? "the eigenvalues" : "the generalized stiffness", nall, all) ||
+                  (mn && op4_diagonal(s, path, mn, "the generalized masses", nall, mall));
+        for (size_t k = 0; !bad && k < nm; k++) {
+            double mk = mn ? mall[sel[k]] : 1.0;
+            if (mn && !(mk > 0)) {
+                rq_error(s, mn->span, "range", "the generalized mass of mode %zu is %.9g: it must be positive", sel[k] + 1, mk);
+                bad = 1;
+            }
+            lam[k] = evn ? all[sel[k]] : all[sel[k]] / mk;
+            if (mn) mass[k] = mk;
+        }
+        rq_free(all);
+        rq_free(mall);
+        if (bad) goto done;
+        if (rq_op4_dense(&sh, mat_limit(s), &X, &e) != RQ_OK) {
+            nastran_error(s, path, shn, "the mode shapes", &e);
+            goto done;
+        }
+        S->rows = nch;
+        S->cols = nm;
+        if (!(S->v = rq_malloc((nch * nm + 1) * sizeof *S->v))) goto oom;
+        for (size_t k = 0; k < nm; k++)
+            for (size_t c = 0; c < nch; c++) S->v[c + k * nch] = X.v[rows[c] + sel[k] * X.rows];
+    }
+    /* eigenvalues -> frequencies */
+    double lmax = 0;
+    for (size_t k = 0; k < nm; k++) lmax = fmax(lmax, fabs(lam[k]));
+    F->rows = nm;
+    F->cols = 1;
+    if (!(F->v = rq_malloc((nm + 1) * sizeof *F->v))) goto oom;
+    for (size_t k = 0; k < nm; k++) {
+        if (fabs(lam[k]) <= 1e-8 * lmax) F->v[k] = 0.0; /* rigid-body mode */
+        else if (lam[k] < 0) {
+            rq_diag *d = rq_error(s, (evn ? evn : kn ? kn : fnode)->span, "range",
+                                  "mode %d has the negative eigenvalue %.9g (rad/s)^2", pch ? pm.mode[sel[k]] : (int)sel[k] + 1,
+                                  lam[k]);
+            rq_diag_note(s, d, "eigenvalues below 1e-8 of the largest in magnitude are taken as rigid-body modes (0 Hz)");
+            goto done;
+        } else F->v[k] = sqrt(lam[k]) / (2 * M_PI);
+    }
+    *mu = mass;
+    mass = NULL;
+    rc = 0;
+    goto done;
+oom:
+    s->oom = 1;
+done:
+    rq_free(sel);
+    rq_free(rows);
+    rq_free(grid);
+    rq_free(comp);
+    rq_free(lam);
+    rq_free(mass);
+    rq_matrix_free(&X);
+    rq_pch_free(&pm);
+    rq_op4_free(&sh);
+    return rc;
+}
+
 static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq_plant *p)
 {
     const rq_node *inputs = rq_map_get(doc->root, "inputs");
     const rq_node *fn = rq_map_get(src, "frequencies"), *sh = rq_map_get(src, "shapes");
     rq_matrix F = {0}, S = {0};
     int rc = -1;
-    double *f = NULL, *z = NULL, *mu = NULL;
+    double *f = NULL, *z = NULL, *mu = NULL, *nmu = NULL;
+    char **nnames = NULL;
     if (!inputs) {
         rq_error(s, src->span, "missing-key", "a modal plant needs 'inputs:' naming the rows of its mode shapes");
         return -1;
     }
-    if (fn->type == RQ_SEQ) {
+    const rq_node *nas = rq_map_get(src, "nastran");
+    if (nas) {
+        if (modal_nastran(s, doc, src, inputs, &F, &S, &nmu, &nnames) != 0) goto done;
+        fn = nas;
+    } else if (!fn || !sh) {
+        rq_error(s, src->span, "missing-key", "a modal source needs 'frequencies:' and 'shapes:', or 'nastran:'");
+        goto done;
+    } else if (fn->type == RQ_SEQ) {
         F.rows = fn->n;
         F.cols = 1;
         F.v = rq_malloc((fn->n + 1) * sizeof *F.v);
@@ -591,8 +955,8 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
         rq_diag_limit(d, RQ_LIMIT_STATES);
         goto done;
     }
-    if (read_matrix(s, doc, sh, "shapes", &S) != 0) goto done;
-    if (check_dims(s, sh, "the mode-shape matrix", &S, inputs->n, nm)) goto done;
+    if (!nas && read_matrix(s, doc, sh, "shapes", &S) != 0) goto done;
+    if (!nas && check_dims(s, sh, "the mode-shape matrix", &S, inputs->n, nm)) goto done;
     f = rq_malloc((nm + 1) * sizeof *f);
     z = rq_malloc((nm + 1) * sizeof *z);
     mu = rq_malloc((nm + 1) * sizeof *mu);
@@ -610,6 +974,14 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
     if (list_or_scalar(s, doc, rq_map_get(src, "damping"), nm, 0.0, z, "damping") ||
         list_or_scalar(s, doc, rq_map_get(src, "masses"), nm, 1.0, mu, "masses"))
         goto done;
+    if (nmu) {
+        if (rq_map_get(src, "masses")) {
+            rq_diag *d = rq_error(s, rq_map_get(src, "masses")->span, "nastran", "the modal masses are given twice");
+            rq_diag_context(s, d, rq_map_get(nas, "masses")->span, "the generalized masses of the OUTPUT4 file");
+            goto done;
+        }
+        memcpy(mu, nmu, nm * sizeof *mu);
+    }
     for (size_t k = 0; k < nm; k++)
         if (!(mu[k] > 0) || !(z[k] >= 0)) {
             rq_error(s, src->span, "range", "mode %zu: modal mass must be positive and damping not negative", k + 1);
@@ -632,7 +1004,22 @@ static int source_modal(rq_session *s, const rq_doc *doc, const rq_node *src, rq
         p->K[k + k * nm] = w * w * mu[k];
         for (size_t c = 0; c < inputs->n; c++) p->V[k + c * nm] = S.v[c + k * S.rows];
     }
-    if (names_from(s, inputs, &p->in_name, NULL, &p->m) || names_from(s, inputs, &p->out_name, &p->out_order, &p->p)) {
+    if (nnames) {
+        p->m = p->p = inputs->n;
+        p->in_name = rq_calloc(p->m + 1, sizeof *p->in_name);
+        p->out_name = rq_calloc(p->m + 1, sizeof *p->out_name);
+        p->out_order = rq_calloc(p->m + 1, sizeof *p->out_order);
+        if (!p->in_name || !p->out_name || !p->out_order) {
+            s->oom = 1;
+            goto done;
+        }
+        for (size_t c = 0; c < p->m; c++)
+            if (!(p->in_name[c] = rq_strdup(nnames[c])) || !(p->out_name[c] = rq_strdup(nnames[c]))) {
+                s->oom = 1;
+                goto done;
+            }
+    } else if (names_from(s, inputs, &p->in_name, NULL, &p->m) ||
+               names_from(s, inputs, &p->out_name, &p->out_order, &p->p)) {
         s->oom = 1;
         goto done;
     }
@@ -644,6 +1031,9 @@ done:
     rq_free(f);
     rq_free(z);
     rq_free(mu);
+    rq_free(nmu);
+    for (size_t c = 0; nnames && c < inputs->n; c++) rq_free(nnames[c]);
+    rq_free(nnames);
     return rc;
 }
 
@@ -694,7 +1084,9 @@ void rq_plant_check_truncation(rq_session *s, const rq_doc *doc, const rq_rt_stu
         if (f > fm) fm = f, top = k;
     }
     if (!(fh > RQ_MODAL_FREQ_FRACTION * fm)) return;
-    const rq_node *fn = rq_map_get(rq_map_get(rq_map_get(doc->root, "source"), "modal"), "frequencies");
+    const rq_node *mod = rq_map_get(rq_map_get(doc->root, "source"), "modal");
+    const rq_node *fn = rq_map_get(mod, "frequencies");
+    if (!fn) fn = rq_map_get(mod, "nastran");
     if (!fn) return;
     rq_diag *d = rq_warning(s, fn->span, "truncation",
                             "the study evaluates harmonics up to %.6g Hz, %.3g of the highest retained mode (mode %zu, "
@@ -716,6 +1108,14 @@ rq_status rq_plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out)
     p->name = rq_strdup(doc->name);
     const rq_node *src = rq_map_get(doc->root, "source");
     int rc;
+    const rq_node *ins = rq_map_get(doc->root, "inputs");
+    for (size_t k = 0; ins && k < ins->n; k++)
+        if (ins->items[k]->type == RQ_MAP && !rq_map_get(rq_map_get(src, "modal"), "nastran")) {
+            rq_diag *d = rq_error(s, ins->items[k]->span, "channel", "an input as {grid, component} needs NASTRAN modal data");
+            rq_diag_note(s, d, "give the channel's name; grid and component name the channels of a 'modal: {nastran: ...}' source");
+            rq_plant_free(p);
+            return RQ_ERR_INPUT;
+        }
     if (rq_map_get(src, "network")) rc = source_network(s, doc, src, p);
     else if (rq_map_get(src, "statespace")) rc = source_statespace(s, doc, rq_map_get(src, "statespace"), p);
     else if (rq_map_get(src, "parametric")) rc = rq_plant_source_parametric(s, doc, rq_map_get(src, "parametric"), p);
