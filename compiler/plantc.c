@@ -415,10 +415,6 @@ static int read_matrix_field(rq_session *s, const rq_doc *doc, const rq_node *n,
  * static flexibility captured by the retained modes, S_ii / G_ii, is below
  * RQ_MODAL_SHARE_MIN and no residual is applied.  p->Rf is set when a
  * residual applies. */
-#define RQ_MODAL_SHARE_MIN 0.9
-/* The truncation check's frequency criterion: the highest harmonic against
- * this fraction of the highest retained mode (rq_plant_check_truncation). */
-#define RQ_MODAL_FREQ_FRACTION 0.5
 static int modal_residual(rq_session *s, const rq_doc *doc, const rq_node *src, const rq_node *inputs, rq_plant *p,
                           const double *f, const double *mu)
 {
@@ -1050,25 +1046,6 @@ rq_status rq_plant_load_doc(rq_session *s, const char *path, rq_span from, rq_pl
     if (!doc) return s->oom ? RQ_ERR_NOMEM : RQ_ERR_INPUT;
     if (docp) *docp = doc;
     return rq_plant_from_doc(s, doc, out);
-}
-
-double rq_plant_static_share(const rq_plant *p, size_t c)
-{
-    if (p->form != RQ_PLANT_MODAL || !p->Gs || c >= p->m) return NAN;
-    double sum = 0;
-    for (size_t k = 0; k < p->n; k++) {
-        double kk = p->K[k + k * p->n], v = p->V[k + c * p->n];
-        if (kk > 0) sum += v * v / kk; /* phi^2 / (mu w^2); rigid-body modes (K = 0) have none */
-    }
-    return p->Gs[c] > 0 ? sum / p->Gs[c] : 1.0;
-}
-
-double rq_plant_highest_mode_hz(const rq_plant *p)
-{
-    double fm = 0;
-    for (size_t k = 0; p->form == RQ_PLANT_MODAL && k < p->n; k++)
-        fm = fmax(fm, sqrt(p->K[k + k * p->n] / p->M[k + k * p->n]) / (2 * M_PI));
-    return fm;
 }
 
 void rq_plant_check_truncation(rq_session *s, const rq_doc *doc, const rq_rt_study *st, rq_span loads_at)

@@ -23,12 +23,7 @@ rq_status rq_plant_load(rq_session *s, const char *path, rq_span from, rq_plant 
 rq_status rq_plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out);
 /* rq_plant_load that also gives the plant's document (docp may be NULL). */
 rq_status rq_plant_load_doc(rq_session *s, const char *path, rq_span from, rq_plant **out, const rq_doc **docp);
-/* A modal plant's truncation figures: the share of channel c's static
- * flexibility its retained elastic modes capture, S_cc / G_cc (NaN when G
- * is not known: neither 'static:' nor 'residual:' given); the highest
- * retained mode in Hz (0 for other plants). */
-double rq_plant_static_share(const rq_plant *p, size_t c);
-double rq_plant_highest_mode_hz(const rq_plant *p);
+/* rq_plant_static_share, rq_plant_highest_mode_hz: runtime/plant.h. */
 /* The truncation check of a modal plant (docs/theory.md): a positioned
  * warning on its `frequencies:` (context: loads_at) when the study's
  * highest harmonic, the band's included, is above 0.5 of the highest

@@ -20,6 +20,7 @@
 #include "frf.h"
 #include "jsonw.h"
 #include "mem.h"
+#include "plant.h"
 #include "results.h"
 
 static const char axis_name[3] = {'x', 'y', 'z'};
@@ -139,6 +140,47 @@ void rq_results_set_overrides(rq_results *r, size_t n, const char *const *paths,
     r->override_value = values;
 }
 
+/* The highest harmonic of the study, its rotor-speed band's included. */
+static double study_top_harmonic_hz(const rq_rt_study *st)
+{
+    double fh = 0;
+    for (size_t h = 0; h < st->nh; h++) fh = fmax(fh, st->h[h].f_hz);
+    for (size_t h = 0; h < st->band.n * st->nh; h++) fh = fmax(fh, st->band.h[h].f_hz);
+    return fh;
+}
+
+/* "plant_truncation" of a modal plant (docs/theory.md, "Residual
+ * flexibility"): the highest retained mode against the highest harmonic
+ * and each channel's captured share of its static flexibility. */
+static void emit_truncation_json(rq_jsonw *w, const rq_rt_study *st)
+{
+    rq_plant_trunc t;
+    const rq_plant *p = st->plant;
+    rq_plant_truncation(p, study_top_harmonic_hz(st), &t);
+    if (!t.modal) return;
+    rq_jsonw_key(w, "plant_truncation");
+    rq_jsonw_obj_begin(w);
+    rq_jsonw_kint(w, "modes", (long long)p->n);
+    rq_jsonw_knum(w, "highest_mode_hz", t.f_top_hz);
+    rq_jsonw_knum(w, "highest_harmonic_hz", t.f_harm_hz);
+    rq_jsonw_knum(w, "harmonic_to_mode", t.f_top_hz > 0 ? t.f_harm_hz / t.f_top_hz : 0.0);
+    rq_jsonw_knum(w, "frequency_fraction", RQ_MODAL_FREQ_FRACTION);
+    rq_jsonw_kbool(w, "residual", t.residual);
+    rq_jsonw_knum(w, "share_min", RQ_MODAL_SHARE_MIN);
+    if (t.has_share) {
+        rq_jsonw_key(w, "static_share");
+        rq_jsonw_obj_begin(w);
+        for (size_t c = 0; c < p->m; c++) rq_jsonw_knum(w, p->in_name[c], rq_plant_static_share(p, c));
+        rq_jsonw_obj_end(w);
+    }
+    rq_jsonw_key(w, "warnings");
+    rq_jsonw_arr_begin(w, 0);
+    if (t.freq_warn) rq_jsonw_str(w, "harmonics");
+    if (t.nlow) rq_jsonw_str(w, "static_share");
+    rq_jsonw_arr_end(w);
+    rq_jsonw_obj_end(w);
+}
+
 /* Returns 0, or -1 when a non-finite number would have been written. */
 static int write_json(const rq_results *r, FILE *out)
 {
@@ -196,6 +238,7 @@ static int write_json(const rq_results *r, FILE *out)
     }
     rq_jsonw_arr_end(&w);
     rq_jsonw_obj_end(&w);
+    emit_truncation_json(&w, st);
     rq_jsonw_key(&w, "seats");
     rq_jsonw_arr_begin(&w, 0);
     for (size_t s = 0; s < st->nseats; s++) {

@@ -306,3 +306,42 @@ fail:
     rq_free(D);
     return rc;
 }
+
+/* ---- the truncation check of a modal plant -------------------------------------- */
+
+double rq_plant_static_share(const rq_plant *p, size_t c)
+{
+    if (p->form != RQ_PLANT_MODAL || !p->Gs || c >= p->m) return NAN;
+    double sum = 0;
+    for (size_t k = 0; k < p->n; k++) {
+        double kk = p->K[k + k * p->n], v = p->V[k + c * p->n];
+        if (kk > 0) sum += v * v / kk; /* phi^2 / (mu w^2); rigid-body modes (K = 0) have none */
+    }
+    return p->Gs[c] > 0 ? sum / p->Gs[c] : 1.0;
+}
+
+double rq_plant_highest_mode_hz(const rq_plant *p)
+{
+    double fm = 0;
+    for (size_t k = 0; p->form == RQ_PLANT_MODAL && k < p->n; k++)
+        fm = fmax(fm, sqrt(p->K[k + k * p->n] / p->M[k + k * p->n]) / (2 * M_PI));
+    return fm;
+}
+
+void rq_plant_truncation(const rq_plant *p, double f_harm_hz, rq_plant_trunc *t)
+{
+    memset(t, 0, sizeof *t);
+    if (!p || p->form != RQ_PLANT_MODAL || p->n == 0) return;
+    t->modal = 1;
+    t->f_top_hz = rq_plant_highest_mode_hz(p);
+    t->f_harm_hz = f_harm_hz;
+    t->freq_warn = f_harm_hz > RQ_MODAL_FREQ_FRACTION * t->f_top_hz;
+    t->has_share = p->Gs != NULL;
+    t->residual = p->Rf != NULL;
+    t->worst_share = NAN;
+    for (size_t c = 0; t->has_share && c < p->m; c++) {
+        double sh = rq_plant_static_share(p, c);
+        if (!(sh >= t->worst_share)) t->worst_share = sh, t->worst = c;
+        if (!t->residual && sh < RQ_MODAL_SHARE_MIN) t->nlow++;
+    }
+}

@@ -108,4 +108,28 @@ rq_status rq_plant_state_space(const rq_plant *p, size_t nin, const size_t *in, 
  * count (0 with RQ_ERR_NUMERIC in *st when they cannot be computed). */
 size_t rq_plant_poles(const rq_plant *p, rq_cplx *poles, size_t max, rq_status *st);
 
+/* The truncation check of a modal plant (docs/theory.md, "Residual
+ * flexibility"): the share of channel c's static flexibility its retained
+ * elastic modes capture, S_cc / G_cc (NaN when G is not known: neither
+ * 'static:' nor 'residual:' given); the highest retained mode in Hz (0 for
+ * other plants). */
+double rq_plant_static_share(const rq_plant *p, size_t c);
+double rq_plant_highest_mode_hz(const rq_plant *p);
+/* Warn below this captured share (without a residual) and for harmonics
+ * above this fraction of the highest retained mode. */
+#define RQ_MODAL_SHARE_MIN 0.9
+#define RQ_MODAL_FREQ_FRACTION 0.5
+/* The check against harmonics up to f_harm_hz, for results and reports. */
+typedef struct rq_plant_trunc {
+    int modal;             /* a modal plant with modes: the rest is set */
+    double f_top_hz;       /* the highest retained mode */
+    double f_harm_hz;      /* the highest harmonic */
+    int freq_warn;         /* f_harm_hz > RQ_MODAL_FREQ_FRACTION f_top_hz */
+    int has_share;         /* the static flexibility is known (p->Gs) */
+    int residual;          /* a residual flexibility is applied (p->Rf) */
+    size_t nlow, worst;    /* without a residual: channels below RQ_MODAL_SHARE_MIN; the lowest */
+    double worst_share;
+} rq_plant_trunc;
+void rq_plant_truncation(const rq_plant *p, double f_harm_hz, rq_plant_trunc *t);
+
 #endif

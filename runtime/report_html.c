@@ -476,6 +476,58 @@ static void html_plant_modes(rq_svg *w, const rep *R)
           r->nunstable, r->nmarginal);
 }
 
+/* The highest harmonic of the study, its rotor-speed band's included. */
+static double top_harmonic_hz(const rq_rt_study *st)
+{
+    double fh = 0;
+    for (size_t h = 0; h < st->nh; h++) fh = fmax(fh, st->h[h].f_hz);
+    for (size_t h = 0; h < st->band.n * st->nh; h++) fh = fmax(fh, st->band.h[h].f_hz);
+    return fh;
+}
+
+/* A modal plant's truncation check (docs/theory.md, "Residual
+ * flexibility"): the highest retained mode against the highest harmonic,
+ * and per channel the share of its static flexibility the retained modes
+ * capture. */
+static void html_plant_truncation(rq_svg *w, const rep *R)
+{
+    const rq_plant *p = R->st->plant;
+    rq_plant_trunc t;
+    rq_plant_truncation(p, top_harmonic_hz(R->st), &t);
+    if (!t.modal) return;
+    rq_page_text(w, "h3", NULL, "Modal truncation");
+    h_fmt(w, "p", t.freq_warn ? "warn" : "note",
+          "%zu retained modes up to %.6g Hz; the highest harmonic, %.6g Hz, is %.3g of the highest mode (trusted up to "
+          "%g). Residual flexibility: %s.",
+          p->n, t.f_top_hz, t.f_harm_hz, t.f_top_hz > 0 ? t.f_harm_hz / t.f_top_hz : 0.0, RQ_MODAL_FREQ_FRACTION,
+          t.residual ? "applied" : "none");
+    if (!t.has_share) {
+        rq_page_text(w, "p", "note",
+                     "The channels' static flexibility is not known (neither 'static:' nor 'residual:' given): the "
+                     "captured shares cannot be shown.");
+        return;
+    }
+    rq_page_open(w, "table", NULL);
+    rq_page_open(w, "thead", NULL);
+    rq_page_open(w, "tr", NULL);
+    const char *ph[] = {"channel", "static flexibility captured by the modes", t.residual ? "with the residual" : "below 90 %"};
+    for (size_t i = 0; i < 3; i++) rq_page_text(w, "th", NULL, ph[i]);
+    rq_svg_close(w);
+    rq_svg_close(w);
+    rq_page_open(w, "tbody", NULL);
+    for (size_t c = 0; c < p->m; c++) {
+        double sh = rq_plant_static_share(p, c);
+        int low = !t.residual && sh < RQ_MODAL_SHARE_MIN;
+        rq_page_open(w, "tr", NULL);
+        rq_page_text(w, "td", NULL, p->in_name[c]);
+        h_fmt(w, "td", "n", "%.4g %%", 100 * sh);
+        rq_page_text(w, "td", low ? "worse" : NULL, t.residual ? "100 %" : low ? "yes" : "");
+        rq_svg_close(w);
+    }
+    rq_svg_close(w);
+    rq_svg_close(w);
+}
+
 static void html_warnings(rq_svg *w, const rep *R)
 {
     rq_page_text(w, "h3", NULL, "Warnings");
@@ -496,6 +548,7 @@ static void html_model(rq_svg *w, rep *R)
     html_devices(w, R);
     html_seat_nets(w, R);
     html_plant_modes(w, R);
+    html_plant_truncation(w, R);
     html_warnings(w, R);
     rq_svg_close(w);
 }
@@ -513,6 +566,17 @@ void rq_rep_gather_warnings(rep *R)
                     "sensitive to its frequency",
                  pn->freq_hz, pn->zeta, 100 * pn->dist, st->h[pn->near].f_hz);
     }
+    rq_plant_trunc t;
+    rq_plant_truncation(st->plant, top_harmonic_hz(st), &t);
+    if (t.freq_warn)
+        rq_rep_warn(R, "the harmonics go up to %.6g Hz, %.3g of the highest retained mode (%.6g Hz), above the %g up to "
+                       "which the modal plant is trusted: retain the modes up to %.6g Hz",
+                    t.f_harm_hz, t.f_harm_hz / t.f_top_hz, t.f_top_hz, RQ_MODAL_FREQ_FRACTION,
+                    t.f_harm_hz / RQ_MODAL_FREQ_FRACTION);
+    if (t.nlow)
+        rq_rep_warn(R, "the retained modes capture only %.3g %% of the static flexibility at channel %s (%zu of %zu "
+                       "channels below %g %%), and no residual is applied",
+                    100 * t.worst_share, st->plant->in_name[t.worst], t.nlow, st->plant->m, 100 * RQ_MODAL_SHARE_MIN);
     for (size_t c = 0; c < st->nconf; c++)
         if (r->conf[c].rcond_min < 1e-10)
             rq_rep_warn(R, "configuration %s: the coupled system is ill-conditioned at %.4g Hz (rcond_min %.2g)",
