@@ -41,6 +41,11 @@ static rq_status slurp(const char *path, long long max_bytes, char **buf, size_t
     *buf = NULL;
     *len = 0;
     rq_status st = rq_file_open(path, max_bytes > 0 ? max_bytes : RQ_READ_MAX_BYTES, &f, msg, sizeof msg, &over);
+    static const char io[] = "cannot open file";
+    if (st == RQ_ERR_IO && !strncmp(msg, io, sizeof io - 1)) {
+        set_err(err, 0, 0, "cannot open '%s'%s", path, msg + sizeof io - 1);
+        return st;
+    }
     if (st != RQ_OK) {
         set_err(err, 0, 0, "'%s': %s", path, msg);
         if (err) err->over_limit = over ? 2 : 0;
@@ -764,7 +769,7 @@ rq_status rq_pch_read_modes(const char *path, int subcase, size_t limit, long lo
     if (st != RQ_OK) return st;
     st = RQ_ERR_INPUT;
     txt t = {buf, len, 0, 0, NULL, 0};
-    int in_eig = 0, cur_sub = 0, taken = 0; /* taken: the subcase being read */
+    int in_eig = 0, cur_sub = 0, taken = 0, have = 0; /* taken: the subcase being read (have: one is) */
     long mode_line = 0;
     size_t row = 0, dcap = 0, mcap = 0, pcap = 0; /* row: in the current mode */
     double *phi = NULL;
@@ -790,11 +795,12 @@ rq_status rq_pch_read_modes(const char *path, int subcase, size_t limit, long lo
                     set_err(err, t.line, 1, "complex eigenvectors: rideq reads real modes (SOL 103)");
                     goto done;
                 }
-                if (subcase ? cur_sub != subcase : taken && cur_sub != taken) {
+                if (subcase ? cur_sub != subcase : have && cur_sub != taken) {
                     in_eig = 0; /* another subcase's modes */
                     continue;
                 }
-                taken = cur_sub ? cur_sub : -1;
+                taken = cur_sub;
+                have = 1;
                 const char *v = after_eq(l, end);
                 char *e = NULL;
                 double lam = v ? strtod(v, &e) : NAN;
@@ -924,7 +930,7 @@ rq_status rq_pch_read_modes(const char *path, int subcase, size_t limit, long lo
     }
     out->phi = phi;
     phi = NULL;
-    out->subcase = taken > 0 ? taken : 0;
+    out->subcase = taken;
     st = RQ_OK;
 done:
     rq_free(phi);

@@ -39,7 +39,9 @@
 
 /* One OUTPUT4 matrix as triplets, column by column in increasing order
  * (0-based), exact zeros of dense columns left out.  im is NULL for a real
- * matrix. */
+ * matrix.  The entries are those written: a symmetric matrix (form 6) is
+ * not mirrored, so a caller that needs both triangles (a sparse M, K)
+ * checks what it got. */
 typedef struct rq_op4 {
     char name[9];       /* upper case, blanks removed */
     size_t rows, cols;
@@ -73,7 +75,7 @@ typedef struct rq_pch_modes {
     int *mode;      /* nmodes: the mode number of each column */
     double *lambda; /* nmodes: eigenvalue (rad/s)^2 */
     double *phi;    /* ndof x nmodes, column-major */
-    int subcase;    /* the subcase read */
+    int subcase;    /* the subcase read (0: the file has no $SUBCASE line) */
 } rq_pch_modes;
 
 /* Reads the real eigenvectors of subcase `subcase` (0: the first with

@@ -806,7 +806,7 @@ static int modal_nastran(rq_session *s, const rq_doc *doc, const rq_node *src, c
         rq_status st = rq_op4_read(path, shn->text, mat_limit(s), file_limit(s), &sh, &e);
         if (st == RQ_ERR_NOMEM) goto oom;
         if (st != RQ_OK) {
-            nastran_error(s, path, shn, "the mode shapes", &e);
+            nastran_error(s, path, st == RQ_ERR_IO ? fnode : shn, st == RQ_ERR_IO ? "the OUTPUT4 file" : "the mode shapes", &e);
             goto done;
         }
         if (sh.type >= 3) {

@@ -231,6 +231,19 @@ static void test_punch(void **state)
     assert_int_equal(rq_pch_read_modes(path, 0, 0, 0, &m, &e), RQ_ERR_INPUT);
     assert_int_equal(e.line, 16);
     assert_string_equal(e.msg, "mode 2 lists point 91 where mode 1 lists 90: every mode must list the same points in the same order");
+    /* without $SUBCASE lines: every mode of the file */
+    char nosub[sizeof punch_txt];
+    size_t nn = 0;
+    for (const char *l = punch_txt; *l;) {
+        const char *nl = strchr(l, '\n') + 1;
+        if (strncmp(l, "$SUBCASE", 8)) memcpy(nosub + nn, l, (size_t)(nl - l)), nn += (size_t)(nl - l);
+        l = nl;
+    }
+    path = write_bytes("n.pch", nosub, nn);
+    assert_int_equal(rq_pch_read_modes(path, 0, 0, 0, &m, &e), RQ_OK);
+    assert_int_equal(m.nmodes, 2);
+    assert_int_equal(m.subcase, 0);
+    rq_pch_free(&m);
     for (size_t k = 0; k < sizeof punch_txt - 1; k++) {
         path = write_bytes("t.pch", punch_txt, k);
         rq_status st = rq_pch_read_modes(path, 0, 0, 0, &m, &e);
