@@ -1,9 +1,10 @@
 """The independent writer of NASTRAN files for rideq's tests.
 
-Written from the format descriptions (the OUTPUT4 DMAP module of the
-MSC/NX Nastran DMAP Programmer's Guide: header, column records, the
-non-BIGMAT and BIGMAT string forms; the punch format of DISPLACEMENT(PUNCH)
-eigenvectors), not from rideq's reader (compiler/nastran.c), so that a
+Written from the record layout of the formats (OUTPUT4 of the MSC/NX
+Nastran DMAP guide: header, column records, the non-BIGMAT and BIGMAT
+string forms, as also read by pyYeti's op4 module, which was consulted for
+the layout only; the punch format of DISPLACEMENT(PUNCH) eigenvectors),
+summarised below, not from rideq's reader (compiler/nastran.c), so that a
 reader bug is not mirrored here.  Python 3 with numpy (Debian's
 /usr/bin/python3).
 
