@@ -77,6 +77,14 @@ struct rq_frf_plan {
     rq_frf_plan *fo;
     /* modal: w (rad/s), zeta, mu, Phi_in (m-by-nm), Phi_out (p-by-nm) */
     double *w, *zeta, *mu, *Phi_in, *Phi_out;
+    /* state space in modal form (RQ_FRF_MODAL_FAST and the guard passed):
+     * the eigenvalues lr + j li of the balanced A, Cv = C V (p-by-n, split
+     * re | im), Y = V^-1 B (n-by-m, split), offsum / adiag the off-diagonal
+     * row sums and the diagonal of the balanced A, kappa the estimate of
+     * cond_1(V) (also set when the guard failed; 0 when not computed) */
+    int modal_fast;
+    double kappa;
+    double *lr, *li, *Cvr, *Cvi, *Yr, *Yi, *adiag;
 };
 
 /* ---- small helpers ------------------------------------------------------------ */
@@ -167,10 +175,43 @@ void rq_frf_plan_free(rq_frf_plan *plan)
     rq_free(plan->mu);
     rq_free(plan->Phi_in);
     rq_free(plan->Phi_out);
+    rq_free(plan->lr);
+    rq_free(plan->li);
+    rq_free(plan->Cvr);
+    rq_free(plan->Cvi);
+    rq_free(plan->Yr);
+    rq_free(plan->Yi);
+    rq_free(plan->adiag);
     rq_free(plan);
 }
 
 rq_frf_kind rq_frf_plan_kind(const rq_frf_plan *plan) { return plan->kind; }
+
+const char *rq_frf_plan_path(const rq_frf_plan *plan)
+{
+    const rq_frf_plan *pl = plan->kind == RQ_FRF_MCK && plan->fo ? plan->fo : plan;
+    if (pl->kind == RQ_FRF_MODAL) return "modal";
+    if (pl->kind == RQ_FRF_MCK) return "dense";
+    return pl->modal_fast ? "eigenvectors" : "hessenberg";
+}
+
+double rq_frf_plan_kappa(const rq_frf_plan *plan)
+{
+    const rq_frf_plan *pl = plan->kind == RQ_FRF_MCK && plan->fo ? plan->fo : plan;
+    return pl->kappa;
+}
+
+int rq_frf_modal_pays(size_t n, size_t m, size_t p, size_t nw)
+{
+    /* Flop counts, weighted by the rates measured by bench/bench_frf_paths.c:
+     * eigenvectors (dgeev) + LU of V ~ 27 n^3 at about half the rate of the
+     * reduction (10/3 n^3) and the Hessenberg solves (4 n^2 (m + 2) per
+     * frequency); the modal form costs 8 n p m per frequency. */
+    double N = (double)n, M = (double)m, P = (double)p, W = (double)nw;
+    double modal = 2.0 * 27.0 * N * N * N + W * 8.0 * N * P * M;
+    double hess = 10.0 / 3.0 * N * N * N + W * 4.0 * N * N * (M + 2.0);
+    return n > 0 && modal < hess;
+}
 size_t rq_frf_plan_order(const rq_frf_plan *plan) { return plan->n; }
 size_t rq_frf_plan_inputs(const rq_frf_plan *plan) { return plan->m; }
 size_t rq_frf_plan_outputs(const rq_frf_plan *plan) { return plan->p; }
@@ -189,6 +230,8 @@ static rq_frf_plan *plan_new(rq_frf_kind kind, size_t n, size_t m, size_t p, uns
 }
 
 /* ---- state-space plan ------------------------------------------------------------ */
+
+static rq_status modal_fast_setup(rq_frf_plan *pl, const double *Cq);
 
 rq_status rq_frf_plan_ss(size_t n, size_t m, size_t p, const double *A, size_t lda,
                          const double *B, size_t ldb, const double *C, size_t ldc,
@@ -224,6 +267,17 @@ rq_status rq_frf_plan_ss(size_t n, size_t m, size_t p, const double *A, size_t l
         rq_hess_balance_rows(n, pl->ilo, pl->ihi, scale, m, pl->Bt, n);
         rq_hess_balance_cols(n, pl->ilo, pl->ihi, scale, p, Cq, p);
     }
+    if ((flags & RQ_FRF_MODAL_FAST) && n > 0) {
+        st = modal_fast_setup(pl, Cq);
+        if (st == RQ_OK) {
+            rq_free(scale);
+            rq_free(Cq);
+            *out = pl;
+            return RQ_OK;
+        }
+        if (st != RQ_ERR_NUMERIC) goto fail;
+        st = RQ_ERR_NOMEM; /* the guard failed: the Hessenberg path */
+    }
     e = rq_hess_reduce(n, pl->ilo, pl->ihi, pl->negH, n, m, pl->Bt, n, p, Cq, p);
     if (e != RQ_LA_OK) {
         st = la_status(e);
@@ -254,11 +308,120 @@ fail:
     return st;
 }
 
+/* ---- state space in modal form ------------------------------------------------ */
+/*
+ * A_b = V Lambda V^-1 (dgeev on the balanced A), so G(s) = D + (C V)(sI -
+ * Lambda)^-1 (V^-1 B): O(p n m) per frequency after the eigenvectors.  The
+ * guard: V is factored (dgetrf) and cond_1(V) estimated (dgecon); above
+ * RQ_FRF_MODAL_KAPPA_MAX — a defective A (a Jordan block), or clustered
+ * poles with nearly parallel eigenvectors — the plan takes the Hessenberg
+ * path.  V is real in LAPACK's form: a pair's columns a, b are the real
+ * and imaginary parts of v = a + j b (and of conj v = a - j b), so with
+ * V y = B solved in real arithmetic the complex coefficients of v and
+ * conj v are (y_a - j y_b) / 2 and (y_a + j y_b) / 2, and C v = C a + j C b.
+ */
+static rq_status modal_fast_setup(rq_frf_plan *pl, const double *Cq)
+{
+    size_t n = pl->n, m = pl->m, p = pl->p;
+    double *Ab = rq_malloc_array(n * n, sizeof *Ab), *V = rq_malloc_array(n * n, sizeof *V);
+    double *Y = rq_malloc_array(n * (m ? m : 1), sizeof *Y);
+    rq_lu lu;
+    memset(&lu, 0, sizeof lu);
+    rq_status st = RQ_ERR_NOMEM;
+    pl->lr = rq_malloc_array(n, sizeof *pl->lr);
+    pl->li = rq_malloc_array(n, sizeof *pl->li);
+    pl->adiag = rq_malloc_array(n, sizeof *pl->adiag);
+    pl->Cvr = rq_malloc_array(p * n + 1, sizeof *pl->Cvr);
+    pl->Cvi = rq_malloc_array(p * n + 1, sizeof *pl->Cvi);
+    pl->Yr = rq_malloc_array(n * m + 1, sizeof *pl->Yr);
+    pl->Yi = rq_malloc_array(n * m + 1, sizeof *pl->Yi);
+    if (!Ab || !V || !Y || !pl->lr || !pl->li || !pl->adiag || !pl->Cvr || !pl->Cvi || !pl->Yr ||
+        !pl->Yi)
+        goto done;
+    memcpy(Ab, pl->negH, n * n * sizeof *Ab); /* the balanced A (not yet reduced) */
+    for (size_t i = 0; i < n; i++) pl->offsum[i] = 0.0;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++)
+            if (i != j) pl->offsum[i] += fabs(Ab[i + j * n]);
+    for (size_t i = 0; i < n; i++) pl->adiag[i] = Ab[i + i * n];
+    rq_la_err e = rq_hess_eigvec(n, Ab, n, pl->lr, pl->li, V, n);
+    if (e != RQ_LA_OK) {
+        st = e == RQ_LA_NOMEM ? RQ_ERR_NOMEM : RQ_ERR_NUMERIC;
+        goto done;
+    }
+    e = rq_lu_factor(&lu, n, V, n);
+    if (e == RQ_LA_NOMEM) goto done;
+    pl->kappa = e == RQ_LA_OK && lu.rcond > 0.0 ? 1.0 / lu.rcond : HUGE_VAL;
+    if (e != RQ_LA_OK || !(pl->kappa <= RQ_FRF_MODAL_KAPPA_MAX)) {
+        st = RQ_ERR_NUMERIC;
+        goto done;
+    }
+    memcpy(Y, pl->Bt, n * m * sizeof *Y);
+    if (m && (e = rq_lu_solve(&lu, 0, m, Y, n)) != RQ_LA_OK) {
+        st = e == RQ_LA_NOMEM ? RQ_ERR_NOMEM : RQ_ERR_NUMERIC;
+        goto done;
+    }
+    /* Cv = C V and the complex coefficients Y */
+    for (size_t k = 0; k < n; k++) {
+        int pair = pl->li[k] > 0.0 && k + 1 < n;
+        for (size_t o = 0; o < p; o++) {
+            double a = 0.0, b = 0.0;
+            for (size_t i = 0; i < n; i++) {
+                double c = Cq[o + i * p];
+                a += c * V[i + k * n];
+                if (pair) b += c * V[i + (k + 1) * n];
+            }
+            pl->Cvr[o + k * p] = a;
+            pl->Cvi[o + k * p] = b;
+            if (pair) {
+                pl->Cvr[o + (k + 1) * p] = a;
+                pl->Cvi[o + (k + 1) * p] = -b;
+            }
+        }
+        for (size_t r = 0; r < m; r++) {
+            double ya = Y[k + r * n], yb = pair ? Y[k + 1 + r * n] : 0.0;
+            if (pair) {
+                pl->Yr[k + r * n] = 0.5 * ya;
+                pl->Yi[k + r * n] = -0.5 * yb;
+                pl->Yr[k + 1 + r * n] = 0.5 * ya;
+                pl->Yi[k + 1 + r * n] = 0.5 * yb;
+            } else {
+                pl->Yr[k + r * n] = ya;
+                pl->Yi[k + r * n] = 0.0;
+            }
+        }
+        if (pair) k++;
+    }
+    pl->modal_fast = 1;
+    rq_free(pl->negH); /* the Hessenberg operands are not needed */
+    pl->negH = NULL;
+    st = RQ_OK;
+done:
+    rq_lu_free(&lu);
+    rq_free(Ab);
+    rq_free(V);
+    rq_free(Y);
+    if (st != RQ_OK) { /* keep kappa (for the report), drop the rest */
+        rq_free(pl->lr);
+        rq_free(pl->li);
+        rq_free(pl->adiag);
+        rq_free(pl->Cvr);
+        rq_free(pl->Cvi);
+        rq_free(pl->Yr);
+        rq_free(pl->Yi);
+        pl->lr = pl->li = pl->adiag = pl->Cvr = pl->Cvi = pl->Yr = pl->Yi = NULL;
+    }
+    return st;
+}
+
 /* ---- state-space kernels -------------------------------------------------------- */
 /*
  * Right-hand sides live in rows of 2*mp doubles: mp real parts, then mp
- * imaginary parts (mp = m + 1 rounded up to 4: the m inputs, the estimator
- * column, zero padding).
+ * imaginary parts (mp = m rounded up to 4: the m inputs, zero padding).  The
+ * estimator column takes the first padding column when there is one (m not a
+ * multiple of 4); otherwise it lives in two vectors of its own (est_in == 0),
+ * updated by est_c / est_avx2 with the same fused operations per element as
+ * upd_c, so where it lives changes no bit of rcond.
  */
 
 /* W[i] -= sum_t R(i, t) Z[t] for rows i < nr, R(i, t) = Rr[i*si + t*st] +
@@ -442,6 +605,76 @@ upd_avx512(size_t nr, size_t nt, const double *Rr, const double *Ri, size_t si, 
 }
 #endif
 
+/* The estimator column kept apart: w[i] -= sum_t R(i, t) z[t] for i < nr,
+ * R(i, t) = Rr[i + t*ld] + j Ri[i + t*ld] (complex), z = (zr, zi) and
+ * w = (wr, wi) split vectors; per element and t exactly upd_c's operations. */
+static inline void est_rows(size_t i0, size_t nr, size_t nt, const double *Rr, const double *Ri,
+                            size_t ld, const double *zr, const double *zi, double *wr, double *wi)
+{
+    for (size_t i = i0; i < nr; i++) {
+        double a = wr[i], b = wi[i];
+        for (size_t t = 0; t < nt; t++) {
+            double br = Rr[i + t * ld], bi = Ri[i + t * ld];
+            a = fma(-br, zr[t], a);
+            b = fma(-br, zi[t], b);
+            a = fma(bi, zi[t], a);
+            b = fma(-bi, zr[t], b);
+        }
+        wr[i] = a;
+        wi[i] = b;
+    }
+}
+
+static void est_c(size_t nr, size_t nt, const double *Rr, const double *Ri, size_t ld,
+                  const double *zr, const double *zi, double *wr, double *wi)
+{
+    est_rows(0, nr, nt, Rr, Ri, ld, zr, zi, wr, wi);
+}
+
+#ifdef RQ_FRF_X86
+/* Sixteen rows at a time (four vectors of four: eight independent chains of
+ * fused operations), then eight, the rest as est_c. */
+__attribute__((target("avx2,fma"), always_inline)) static inline void
+est_block(size_t i, size_t nt, const double *Rr, const double *Ri, size_t ld, const double *zr,
+          const double *zi, double *wr, double *wi, const int NV)
+{
+    __m256d a[4], b[4];
+#pragma GCC unroll 4
+    for (int v = 0; v < NV; v++) {
+        a[v] = _mm256_loadu_pd(wr + i + 4 * v);
+        b[v] = _mm256_loadu_pd(wi + i + 4 * v);
+    }
+    for (size_t t = 0; t < nt; t++) {
+        __m256d xr = _mm256_broadcast_sd(zr + t), xi = _mm256_broadcast_sd(zi + t);
+        const double *rr = Rr + i + t * ld, *ri = Ri + i + t * ld;
+#pragma GCC unroll 4
+        for (int v = 0; v < NV; v++) {
+            __m256d r = _mm256_loadu_pd(rr + 4 * v), q = _mm256_loadu_pd(ri + 4 * v);
+            a[v] = _mm256_fnmadd_pd(r, xr, a[v]);
+            b[v] = _mm256_fnmadd_pd(r, xi, b[v]);
+            a[v] = _mm256_fmadd_pd(q, xi, a[v]);
+            b[v] = _mm256_fnmadd_pd(q, xr, b[v]);
+        }
+    }
+#pragma GCC unroll 4
+    for (int v = 0; v < NV; v++) {
+        _mm256_storeu_pd(wr + i + 4 * v, a[v]);
+        _mm256_storeu_pd(wi + i + 4 * v, b[v]);
+    }
+}
+
+__attribute__((target("avx2,fma"))) static void est_avx2(size_t nr, size_t nt, const double *Rr,
+                                                         const double *Ri, size_t ld,
+                                                         const double *zr, const double *zi,
+                                                         double *wr, double *wi)
+{
+    size_t i = 0;
+    for (; i + 16 <= nr; i += 16) est_block(i, nt, Rr, Ri, ld, zr, zi, wr, wi, 4);
+    for (; i + 8 <= nr; i += 8) est_block(i, nt, Rr, Ri, ld, zr, zi, wr, wi, 2);
+    est_rows(i, nr, nt, Rr, Ri, ld, zr, zi, wr, wi);
+}
+#endif
+
 /* The column operations of one elimination step on rows 0..j-1 (j >= 1).
  * h is column j-1 of -H, (cr, ci) the carried column, (sr, si) the slot that
  * receives column j of R, (lr, li) the multiplier.
@@ -519,17 +752,23 @@ __attribute__((target("avx2,fma"))) static void elim_avx2(size_t j, int swap, co
 /* Per-call workspace of the state-space solve. */
 typedef struct ss_ws {
     size_t mp;
+    int est_in;     /* the estimator is column m of W (else er, ei) */
     double *W;      /* n rows of 2 mp: right-hand sides, then Z, then X */
+    double *er, *ei; /* the estimator column when not in W (n each) */
     double *cr, *ci; /* carried column */
     double *Sr, *Si; /* RQ_FRF_NB slots of n: the current block of R columns */
     double *lr, *li; /* multipliers */
     unsigned char *swap;
     double *Gw;     /* p rows of 2 mp */
+    double *Tr, *Ti; /* modal form: (s - lambda_k)^-1 Y, n-by-m; Gr, Gi p-by-m */
+    double *Gr, *Gi;
 } ss_ws;
 
 static void ss_ws_free(ss_ws *w)
 {
     rq_free(w->W);
+    rq_free(w->er);
+    rq_free(w->ei);
     rq_free(w->cr);
     rq_free(w->ci);
     rq_free(w->Sr);
@@ -538,6 +777,10 @@ static void ss_ws_free(ss_ws *w)
     rq_free(w->li);
     rq_free(w->swap);
     rq_free(w->Gw);
+    rq_free(w->Tr);
+    rq_free(w->Ti);
+    rq_free(w->Gr);
+    rq_free(w->Gi);
     memset(w, 0, sizeof *w);
 }
 
@@ -545,8 +788,29 @@ static int ss_ws_init(ss_ws *w, const rq_frf_plan *pl)
 {
     size_t n = pl->n ? pl->n : 1;
     memset(w, 0, sizeof *w);
-    w->mp = round4(pl->m + 1);
-    w->W = rq_malloc_array(n * 2 * w->mp, sizeof *w->W);
+    if (pl->modal_fast) {
+        size_t nm = n * pl->m + 1, pm = pl->p * pl->m + 1;
+        w->Tr = rq_malloc_array(nm, sizeof *w->Tr);
+        w->Ti = rq_malloc_array(nm, sizeof *w->Ti);
+        w->Gr = rq_malloc_array(pm, sizeof *w->Gr);
+        w->Gi = rq_malloc_array(pm, sizeof *w->Gi);
+        if (!w->Tr || !w->Ti || !w->Gr || !w->Gi) {
+            ss_ws_free(w);
+            return 0;
+        }
+        return 1;
+    }
+    w->mp = round4(pl->m);
+    w->est_in = w->mp > pl->m;
+    if (!w->est_in) {
+        w->er = rq_malloc_array(n, sizeof *w->er);
+        w->ei = rq_malloc_array(n, sizeof *w->ei);
+        if (!w->er || !w->ei) {
+            ss_ws_free(w);
+            return 0;
+        }
+    }
+    w->W = rq_malloc_array(n * 2 * (w->mp ? w->mp : 1), sizeof *w->W);
     w->cr = rq_malloc_array(n, sizeof *w->cr);
     w->ci = rq_malloc_array(n, sizeof *w->ci);
     w->Sr = rq_malloc_array(n * RQ_FRF_NB, sizeof *w->Sr);
@@ -554,7 +818,7 @@ static int ss_ws_init(ss_ws *w, const rq_frf_plan *pl)
     w->lr = rq_malloc_array(n, sizeof *w->lr);
     w->li = rq_malloc_array(n, sizeof *w->li);
     w->swap = rq_malloc_array(n, sizeof *w->swap);
-    w->Gw = rq_malloc_array((pl->p ? pl->p : 1) * 2 * w->mp, sizeof *w->Gw);
+    w->Gw = rq_malloc_array((pl->p ? pl->p : 1) * 2 * (w->mp ? w->mp : 1), sizeof *w->Gw);
     if (!w->W || !w->cr || !w->ci || !w->Sr || !w->Si || !w->lr || !w->li || !w->swap || !w->Gw) {
         ss_ws_free(w);
         return 0;
@@ -578,23 +842,123 @@ static void cinv(double a, double b, double *re, double *im)
     }
 }
 
+/* g += Cv t (p outputs, n modes; Cv split p-by-n, t and g split vectors). */
+static void modal_acc(size_t n, size_t p, size_t ld, const double *restrict Cr, const double *restrict Ci,
+                      const double *restrict tr, const double *restrict ti, double *restrict gr,
+                      double *restrict gi)
+{
+    for (size_t k = 0; k < n; k++) {
+        double a = tr[k], b = ti[k];
+        const double *restrict cr = Cr + k * ld, *restrict ci = Ci + k * ld;
+        for (size_t o = 0; o < p; o++) {
+            gr[o] += cr[o] * a - ci[o] * b;
+            gi[o] += cr[o] * b + ci[o] * a;
+        }
+    }
+}
+
+#ifdef RQ_FRF_X86
+/* modal_acc with four outputs per vector: the same products and sums, unfused,
+ * in the same order (the same bits). */
+__attribute__((target("avx2,fma"))) static void
+modal_acc_avx2(size_t n, size_t p, const double *restrict Cr, const double *restrict Ci,
+               const double *restrict tr, const double *restrict ti, double *restrict gr,
+               double *restrict gi)
+{
+    size_t o = 0;
+    for (; o + 8 <= p; o += 8) {
+        __m256d r0 = _mm256_loadu_pd(gr + o), r1 = _mm256_loadu_pd(gr + o + 4);
+        __m256d i0 = _mm256_loadu_pd(gi + o), i1 = _mm256_loadu_pd(gi + o + 4);
+        for (size_t k = 0; k < n; k++) {
+            __m256d a = _mm256_broadcast_sd(tr + k), b = _mm256_broadcast_sd(ti + k);
+            const double *cr = Cr + k * p + o, *ci = Ci + k * p + o;
+            __m256d c0 = _mm256_loadu_pd(cr), c1 = _mm256_loadu_pd(cr + 4);
+            __m256d d0 = _mm256_loadu_pd(ci), d1 = _mm256_loadu_pd(ci + 4);
+            r0 = _mm256_add_pd(r0, _mm256_sub_pd(_mm256_mul_pd(c0, a), _mm256_mul_pd(d0, b)));
+            r1 = _mm256_add_pd(r1, _mm256_sub_pd(_mm256_mul_pd(c1, a), _mm256_mul_pd(d1, b)));
+            i0 = _mm256_add_pd(i0, _mm256_add_pd(_mm256_mul_pd(c0, b), _mm256_mul_pd(d0, a)));
+            i1 = _mm256_add_pd(i1, _mm256_add_pd(_mm256_mul_pd(c1, b), _mm256_mul_pd(d1, a)));
+        }
+        _mm256_storeu_pd(gr + o, r0);
+        _mm256_storeu_pd(gr + o + 4, r1);
+        _mm256_storeu_pd(gi + o, i0);
+        _mm256_storeu_pd(gi + o + 4, i1);
+    }
+    if (o < p) modal_acc(n, p - o, p, Cr + o, Ci + o, tr, ti, gr + o, gi + o);
+}
+#endif
+
+/* G(j omega) in modal form (modal_fast_setup).  rcond = min_k |j omega -
+ * lambda_k| / (||j omega I - A_b||_inf cond_1(V)): ||M^-1|| <= cond(V) /
+ * min_k |j omega - lambda_k| for M = V (j omega I - Lambda) V^-1, so this is
+ * a lower bound of M's reciprocal condition number (up to the estimate of
+ * cond(V) and the change of norm). */
+static rq_status modal_fast_solve(const rq_frf_plan *pl, ss_ws *ws, double omega, rq_cplx *G,
+                                  size_t ldg, double *rcond)
+{
+    const size_t n = pl->n, m = pl->m, p = pl->p;
+    double anorm = 0.0, dmin = HUGE_VAL;
+    *rcond = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        double s = pl->offsum[i] + hypot(pl->adiag[i], omega);
+        if (s > anorm) anorm = s;
+    }
+    for (size_t k = 0; k < n; k++) {
+        double a = -pl->lr[k], b = omega - pl->li[k], d = hypot(a, b), dr, di;
+        if (d < dmin) dmin = d;
+        if (a == 0.0 && b == 0.0) return RQ_ERR_NUMERIC;
+        cinv(a, b, &dr, &di);
+        for (size_t r = 0; r < m; r++) {
+            double yr = pl->Yr[k + r * n], yi = pl->Yi[k + r * n];
+            ws->Tr[k + r * n] = dr * yr - di * yi;
+            ws->Ti[k + r * n] = dr * yi + di * yr;
+        }
+    }
+    for (size_t r = 0; r < m; r++) {
+        double *gr = ws->Gr + r * p, *gi = ws->Gi + r * p;
+        for (size_t o = 0; o < p; o++) {
+            gr[o] = pl->D ? pl->D[o + r * p] : 0.0;
+            gi[o] = 0.0;
+        }
+#ifdef RQ_FRF_X86
+        if (pl->avx2)
+            modal_acc_avx2(n, p, pl->Cvr, pl->Cvi, ws->Tr + r * n, ws->Ti + r * n, gr, gi);
+        else
+#endif
+            modal_acc(n, p, p, pl->Cvr, pl->Cvi, ws->Tr + r * n, ws->Ti + r * n, gr, gi);
+        for (size_t o = 0; o < p; o++) {
+            if (!isfinite(gr[o]) || !isfinite(gi[o])) return RQ_ERR_NUMERIC;
+            G[o + r * ldg] = CMPLX(gr[o], gi[o]);
+        }
+    }
+    double rc = anorm > 0.0 ? dmin / (anorm * pl->kappa) : 1.0;
+    *rcond = rc < 1.0 ? rc : 1.0;
+    return RQ_OK;
+}
+
 /* Solve (j omega I - H) X = Bt and form G; see the file comment.  Returns
  * RQ_OK, or RQ_ERR_NUMERIC with *rcond = 0 when a pivot is exactly zero or
  * a value is not finite (the caller zeroes G). */
 static rq_status ss_solve(const rq_frf_plan *pl, ss_ws *ws, double omega, rq_cplx *G, size_t ldg,
                           double *rcond)
 {
-    const size_t n = pl->n, m = pl->m, p = pl->p, mp = ws->mp, w2 = 2 * mp, me = m + 1;
+    const size_t n = pl->n, m = pl->m, p = pl->p, mp = ws->mp, w2 = 2 * mp;
+    /* the estimator column: (Er[i*es], Ei[i*es]) for row i */
+    const size_t es = ws->est_in ? w2 : 1;
+    double *Er = ws->est_in ? ws->W + m : ws->er, *Ei = ws->est_in ? ws->W + mp + m : ws->ei;
     const double *nh = pl->negH;
     double *W = ws->W, *cr = ws->cr, *ci = ws->ci, *Sr = ws->Sr, *Si = ws->Si;
     void (*upd)(size_t, size_t, const double *, const double *, size_t, size_t, const double *,
                 double *, size_t) = upd_c;
     void (*elim)(size_t, int, const double *, double *, double *, double *, double *, double,
                  double) = elim_c;
+    void (*est)(size_t, size_t, const double *, const double *, size_t, const double *,
+                const double *, double *, double *) = est_c;
 #ifdef RQ_FRF_X86
     if (pl->avx2) {
         upd = pl->avx2 > 1 ? upd_avx512 : upd_avx2;
         elim = elim_avx2;
+        est = est_avx2;
     }
 #endif
     *rcond = 0.0;
@@ -604,6 +968,8 @@ static rq_status ss_solve(const rq_frf_plan *pl, ss_ws *ws, double omega, rq_cpl
         double *wr = W + i * w2;
         for (size_t r = 0; r < m; r++) wr[r] = pl->Bt[i + r * n];
         for (size_t r = m; r < w2; r++) wr[r] = 0.0;
+        Er[i * es] = 0.0;
+        Ei[i * es] = 0.0;
     }
     double anorm = 0.0;
     for (size_t j = 0; j < n; j++) {
@@ -667,30 +1033,42 @@ static rq_status ss_solve(const rq_frf_plan *pl, ss_ws *ws, double omega, rq_cpl
                 cinv(sr[j], si[j], &pr, &pi);
                 double *zr = W + j * w2, *zi = zr + mp;
                 /* Estimator: b_j of modulus one in the direction of the partial sum. */
-                double er = zr[m], ei = zi[m], ea = hypot(er, ei);
+                double *ezr = Er + j * es, *ezi = Ei + j * es;
+                double er = *ezr, ei = *ezi, ea = hypot(er, ei);
                 if (ea > 0.0) {
-                    zr[m] = er + er / ea;
-                    zi[m] = ei + ei / ea;
+                    *ezr = er + er / ea;
+                    *ezi = ei + ei / ea;
                 } else {
-                    zr[m] = 1.0;
-                    zi[m] = 0.0;
+                    *ezr = 1.0;
+                    *ezi = 0.0;
                 }
-                for (size_t r = 0; r < me; r++) {
+                for (size_t r = 0; r < m; r++) {
                     double a = zr[r], b = zi[r];
                     zr[r] = a * pr - b * pi;
                     zi[r] = a * pi + b * pr;
                 }
+                {
+                    double a = *ezr, b = *ezi;
+                    *ezr = a * pr - b * pi;
+                    *ezi = a * pi + b * pr;
+                }
                 for (size_t i = kb; i < j; i++) {
                     double br = sr[i], bi = si[i];
                     double *wr = W + i * w2, *wi = wr + mp;
-                    for (size_t r = 0; r < me; r++) {
+                    for (size_t r = 0; r < m; r++) {
                         wr[r] = wr[r] - br * zr[r] + bi * zi[r];
                         wi[r] = wi[r] - br * zi[r] - bi * zr[r];
                     }
+                    double *fr = Er + i * es, *fi = Ei + i * es;
+                    *fr = *fr - br * *ezr + bi * *ezi;
+                    *fi = *fi - br * *ezi - bi * *ezr;
                 }
             }
             /* The rest of the rows at once. */
-            if (kb > 0) upd(kb, nt, Sr, Si, 1, n, W + kb * w2, W, mp);
+            if (kb > 0) {
+                upd(kb, nt, Sr, Si, 1, n, W + kb * w2, W, mp);
+                if (!ws->est_in) est(kb, nt, Sr, Si, n, Er + kb, Ei + kb, Er, Ei);
+            }
             if (kb == 0) break;
             k = kb - 1;
         }
@@ -698,13 +1076,26 @@ static rq_status ss_solve(const rq_frf_plan *pl, ss_ws *ws, double omega, rq_cpl
         for (size_t j = 1; j < n; j++) {
             double lr = ws->lr[j], li = ws->li[j];
             double *ar = W + (j - 1) * w2, *ai = ar + mp, *br = W + j * w2, *bi = br + mp;
-            for (size_t r = 0; r < me; r++) {
+            size_t mw = ws->est_in ? m + 1 : m; /* the columns of W in use */
+            for (size_t r = 0; r < mw; r++) {
                 double xr = ar[r], xi = ai[r];
                 br[r] = br[r] - (lr * xr - li * xi);
                 bi[r] = bi[r] - (lr * xi + li * xr);
             }
+            if (!ws->est_in) {
+                double xr = Er[j - 1], xi = Ei[j - 1];
+                Er[j] = Er[j] - (lr * xr - li * xi);
+                Ei[j] = Ei[j] - (lr * xi + li * xr);
+                if (ws->swap[j]) {
+                    Er[j - 1] = Er[j];
+                    Er[j] = xr;
+                    double t = Ei[j - 1];
+                    Ei[j - 1] = Ei[j];
+                    Ei[j] = t;
+                }
+            }
             if (ws->swap[j])
-                for (size_t r = 0; r < me; r++) {
+                for (size_t r = 0; r < mw; r++) {
                     double t = ar[r];
                     ar[r] = br[r];
                     br[r] = t;
@@ -718,17 +1109,18 @@ static rq_status ss_solve(const rq_frf_plan *pl, ss_ws *ws, double omega, rq_cpl
          * b maximises (for M^-1 ~ u v^H / sigma the best b_j is the phase of
          * v_j, giving ||M^-1||_inf exactly). */
         double inv = 0.0;
-        for (size_t r = 0; r < me; r++) {
+        for (size_t r = 0; r <= m; r++) {
+            const double *xr = r < m ? W + r : Er, *xi = r < m ? W + mp + r : Ei;
+            size_t sx = r < m ? w2 : es;
             double s2 = 0.0, s;
             for (size_t i = 0; i < n; i++) {
-                double a = W[i * w2 + r], b = W[i * w2 + mp + r];
+                double a = xr[i * sx], b = xi[i * sx];
                 s2 = fmax(s2, a * a + b * b);
             }
             s = sqrt(s2);
             if (!isfinite(s2) || s2 < DBL_MIN) { /* the squares over- or underflowed */
                 s = 0.0;
-                for (size_t i = 0; i < n; i++)
-                    s = fmax(s, hypot(W[i * w2 + r], W[i * w2 + mp + r]));
+                for (size_t i = 0; i < n; i++) s = fmax(s, hypot(xr[i * sx], xi[i * sx]));
             }
             double b = r < m ? pl->bnorm[r] : 1.0;
             if (!isfinite(s)) return RQ_ERR_NUMERIC;
@@ -972,7 +1364,10 @@ static rq_status eval_one(const rq_frf_plan *pl, ss_ws *ws, double omega, rq_cpl
     rq_status st;
     *rcond = 0.0;
     switch (pl->kind) {
-    case RQ_FRF_SS: st = ss_solve(pl, ws, omega, G, ldg, rcond); break;
+    case RQ_FRF_SS:
+        st = pl->modal_fast ? modal_fast_solve(pl, ws, omega, G, ldg, rcond)
+                            : ss_solve(pl, ws, omega, G, ldg, rcond);
+        break;
     case RQ_FRF_MCK: st = mck_solve(pl, omega, G, ldg, rcond); break;
     default: st = modal_solve(pl, omega, G, ldg, rcond); break;
     }
@@ -1076,7 +1471,11 @@ rq_status rq_frf_plan_poles(const rq_frf_plan *plan, size_t *np, double **re, do
     double *A = NULL, *E = NULL, *beta = NULL;
     rq_status st = RQ_ERR_NOMEM;
     if (!wr || !wi) goto fail;
-    if (pl->kind == RQ_FRF_SS) {
+    if (pl->kind == RQ_FRF_SS && pl->modal_fast) {
+        memcpy(wr, pl->lr, n * sizeof *wr);
+        memcpy(wi, pl->li, n * sizeof *wi);
+        *np = n;
+    } else if (pl->kind == RQ_FRF_SS) {
         double *H = rq_malloc_array(n * n, sizeof *H);
         if (!H) goto fail;
         for (size_t k = 0; k < n * n; k++) H[k] = -pl->negH[k];

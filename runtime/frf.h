@@ -45,8 +45,20 @@ enum {
                                          (as RQ_KERNEL=portable; the same bits, slower) */
     RQ_FRF_MCK_FIRST_ORDER = 1u << 2, /* second order: use x = (q, q'), needs M nonsingular
                                          (falls back to the dense path when it is not) */
-    RQ_FRF_NO_AVX512 = 1u << 3        /* AVX2 kernels only, without AVX-512 (for testing) */
+    RQ_FRF_NO_AVX512 = 1u << 3,       /* AVX2 kernels only, without AVX-512 (for testing) */
+    RQ_FRF_MODAL_FAST = 1u << 4       /* state space: evaluate in modal form when the guard
+                                         passes (below), else the Hessenberg path */
 };
+
+/* The modal form of a state space (RQ_FRF_MODAL_FAST).  The plan computes
+ * the eigenvalues and right eigenvectors V of the balanced A (dgeev) and an
+ * estimate of cond_1(V) (dgetrf + dgecon); when it is at most
+ * RQ_FRF_MODAL_KAPPA_MAX, G(s) = D + (C V)(sI - Lambda)^-1 (V^-1 B), O(p n m)
+ * per frequency; otherwise (a defective A, clustered poles with nearly
+ * parallel eigenvectors) the plan is the Hessenberg one.  rcond in modal
+ * form: min_k |j omega - lambda_k| / (||j omega I - A_b||_inf cond_1(V)), a
+ * lower bound of the reciprocal condition number of j omega I - A_b. */
+#define RQ_FRF_MODAL_KAPPA_MAX 1e4
 
 /* Kernels.  The state-space solve has portable C kernels and AVX2+FMA and
  * AVX-512VL ones; all perform the same fused multiply-adds in the same
@@ -98,6 +110,17 @@ rq_frf_kind rq_frf_plan_kind(const rq_frf_plan *plan);
 /* "portable", "avx2" or "avx512": the kernels the plan (or the first-order
  * plan of a second-order one) uses; static storage. */
 const char *rq_frf_plan_kernels(const rq_frf_plan *plan);
+/* The evaluation path: "hessenberg" or "eigenvectors" (state space: the
+ * Hessenberg solves or the modal form of RQ_FRF_MODAL_FAST), "modal" (a
+ * modal plan), "dense" (second order, complex LU). */
+const char *rq_frf_plan_path(const rq_frf_plan *plan);
+/* The estimate of cond_1(V) of RQ_FRF_MODAL_FAST (also when the guard
+ * failed; HUGE_VAL for a singular V), 0 when the plan did not compute it. */
+double rq_frf_plan_kappa(const rq_frf_plan *plan);
+/* 1 when, for n states, m inputs, p outputs and nw frequencies, the modal
+ * form is expected to cost less than the Hessenberg path (a flop model
+ * weighted by measured rates; see bench/bench_frf_paths.c). */
+int rq_frf_modal_pays(size_t n, size_t m, size_t p, size_t nw);
 size_t rq_frf_plan_order(const rq_frf_plan *plan); /* states, DOFs or modes */
 size_t rq_frf_plan_inputs(const rq_frf_plan *plan);
 size_t rq_frf_plan_outputs(const rq_frf_plan *plan);

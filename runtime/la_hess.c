@@ -238,3 +238,25 @@ int rq_blas_set_threads(int n)
     return 0;
 #endif
 }
+
+/* ---- eigenvectors ------------------------------------------------------------------ */
+
+rq_la_err rq_hess_eigvec(size_t n, double *A, size_t lda, double *wr, double *wi, double *V,
+                         size_t ldv)
+{
+    if (!fits(n) || (n && (lda < n || ldv < n))) return RQ_LA_BADARG;
+    if (n == 0) return RQ_LA_OK;
+    if (!all_finite(n, n, A, lda)) return RQ_LA_NOCONV;
+    double q = 0.0, dummy = 0.0;
+    lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'V', li(n), A, li(lda), wr, wi,
+                                         &dummy, 1, V, li(ldv), &q, -1);
+    rq_la_err err = info_err(info, RQ_LA_NOCONV);
+    if (err != RQ_LA_OK) return err;
+    size_t lwork = (size_t)fmax(q, 4.0 * (double)n);
+    double *work = rq_malloc_array(lwork, sizeof *work);
+    if (!work) return RQ_LA_NOMEM;
+    info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'V', li(n), A, li(lda), wr, wi, &dummy, 1, V,
+                              li(ldv), work, li(lwork));
+    rq_free(work);
+    return info_err(info, RQ_LA_NOCONV);
+}

@@ -46,6 +46,14 @@ rq_la_err rq_hess_reduce(size_t n, size_t ilo, size_t ihi, double *A, size_t lda
 rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t ldh, double *wr,
                       double *wi);
 
+/* Eigenvalues wr + i wi and right eigenvectors of the n-by-n A (dgeev; A is
+ * overwritten): V (ld ldv) in LAPACK's real form, column k the eigenvector
+ * of a real eigenvalue, columns k, k+1 the real and imaginary parts of the
+ * eigenvector of wr_k + i wi_k (wi_k > 0; its conjugate belongs to
+ * wr_k - i wi_k), each of unit 2-norm. */
+rq_la_err rq_hess_eigvec(size_t n, double *A, size_t lda, double *wr, double *wi, double *V,
+                         size_t ldv);
+
 /* Generalised eigenvalues of the real pencil (A, B): lambda_k =
  * (alphar_k + i alphai_k) / beta_k, beta_k = 0 for an infinite eigenvalue
  * (dggev, QZ algorithm; A and B are copied). */

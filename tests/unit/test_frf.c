@@ -3,7 +3,10 @@
  * Hessenberg path against a direct dense solve, closed forms, the three plant
  * kinds against each other, thread-count independence, the same bits from
  * every kernel path (portable, AVX2, AVX-512) and their choice by RQ_KERNEL,
- * poles, and frequencies on a pole.
+ * poles, frequencies on a pole, and the guarded modal form of a state space
+ * (RQ_FRF_MODAL_FAST) against the Hessenberg path and the exact response of
+ * plants built from known eigenvalues, with its fallback on a defective A
+ * and on clustered poles.
  *
  * Tolerances: the Hessenberg path and the dense LU are both backward stable,
  * so they agree to about kappa * eps; the test plants keep kappa below ~1e4
@@ -619,12 +622,14 @@ static void test_kernels_bitwise(void **state)
 {
     (void)state;
     rng_seed(11);
-    /* m = 1, 3, 4, 5, 13: mp = round4(m + 1) = 4, 4, 8, 8, 16, so one to four
-     * vector panels of the AVX kernels and the padding columns; n = 520, 61
+    /* m = 1, 3, 4, 5, 12, 13: mp = round4(m) = 4, 4, 4, 8, 12, 16, so one to
+     * four vector panels of the AVX kernels and the padding columns, the
+     * estimator in the first padding column or (m = 4, 12: no padding) in
+     * vectors of its own, its kernel's 16- and 8-row blocks and tail; n = 520, 61
      * and 7 put the elimination's vector tails at every offset (j runs over
      * 1..n-1) and 520 spans many blocks of RQ_FRF_NB; the block update takes a
      * complex R, G = (C Q) X a real one; with and without D. */
-    const size_t ms[] = {1, 3, 4, 5, 13};
+    const size_t ms[] = {1, 3, 4, 5, 12, 13};
     struct { size_t n, p; int dense; } pl[] = {{520, 6, 0}, {61, 5, 1}, {7, 3, 1}};
     size_t nw = 5, paths = 0;
     double *w = logspace(nw, 0.7, 60.0);
@@ -798,6 +803,263 @@ static void test_unstable_reported(void **state)
 
 /* ---- arguments and allocation failures ------------------------------------------------ */
 
+/* ---- the modal form of a state space (RQ_FRF_MODAL_FAST) ---------------------------- */
+
+/* A = T L T^-1 with L block diagonal (modes f_k Hz, damping z_k, 2-by-2
+ * blocks [-zw wd; -wd -zw]) and T = I + s R (R random, s scales the
+ * non-normality); also returns T and T^-1 B for the exact response. */
+static double *modal_plant(size_t n, double s, double **Tout, double **L)
+{
+    double *Lm = calloc(n * n, sizeof *Lm), *T = rmat(n, n);
+    for (size_t k = 0; k < n * n; k++) T[k] *= s;
+    for (size_t i = 0; i < n; i++) T[i + i * n] += 1.0;
+    for (size_t k = 0; k < n / 2; k++) {
+        double w = 2.0 * M_PI * pow(10.0, 1.5 * (urand() + 1.0) / 2.0);
+        double z = 0.01 + 0.02 * (urand() + 1.0) / 2.0, wd = w * sqrt(1.0 - z * z);
+        size_t i = 2 * k;
+        Lm[i + i * n] = Lm[i + 1 + (i + 1) * n] = -z * w;
+        Lm[i + (i + 1) * n] = wd;
+        Lm[i + 1 + i * n] = -wd;
+    }
+    /* A = T L T^-1: solve T^T A^T = (T L)^T */
+    double *TL = calloc(n * n, sizeof *TL), *A = calloc(n * n, sizeof *A);
+    for (size_t j = 0; j < n; j++)
+        for (size_t k = 0; k < n; k++)
+            for (size_t i = 0; i < n; i++) TL[i + j * n] += T[i + k * n] * Lm[k + j * n];
+    rq_lu lu;
+    assert_int_equal(rq_lu_factor(&lu, n, T, n), RQ_LA_OK);
+    double *X = calloc(n * n, sizeof *X); /* X = (T L)^T */
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) X[j + i * n] = TL[i + j * n];
+    assert_int_equal(rq_lu_solve(&lu, 1, n, X, n), RQ_LA_OK); /* T^T X' = X: X' = A^T */
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) A[i + j * n] = X[j + i * n];
+    rq_lu_free(&lu);
+    free(TL);
+    free(X);
+    *Tout = T;
+    *L = Lm;
+    return A;
+}
+
+/* Exact G = (C T)(jw - L)^-1 (T^-1 B) + D, the 2-by-2 blocks inverted in
+ * closed form. */
+static void modal_exact(size_t n, size_t m, size_t p, const double *T, const double *Lm,
+                        const double *B, const double *C, const double *D, double w, rq_cplx *G)
+{
+    double *Y = malloc(n * m * sizeof *Y);
+    memcpy(Y, B, n * m * sizeof *Y);
+    rq_lu lu;
+    assert_int_equal(rq_lu_factor(&lu, n, T, n), RQ_LA_OK);
+    assert_int_equal(rq_lu_solve(&lu, 0, m, Y, n), RQ_LA_OK);
+    rq_lu_free(&lu);
+    rq_cplx *Z = calloc(n * m, sizeof *Z);
+    for (size_t k = 0; k + 1 < n; k += 2) {
+        double a = Lm[k + k * n], b = Lm[k + (k + 1) * n]; /* [a b; -b a] */
+        rq_cplx s = I * w - a, det = s * s + b * b;
+        for (size_t r = 0; r < m; r++) {
+            double y0 = Y[k + r * n], y1 = Y[k + 1 + r * n];
+            Z[k + r * n] = (s * y0 + b * y1) / det;
+            Z[k + 1 + r * n] = (-b * y0 + s * y1) / det;
+        }
+    }
+    for (size_t r = 0; r < m; r++)
+        for (size_t o = 0; o < p; o++) {
+            rq_cplx g = D ? D[o + r * p] : 0.0;
+            for (size_t i = 0; i < n; i++) {
+                double ct = 0.0;
+                for (size_t k = 0; k < n; k++) ct += C[o + k * p] * T[k + i * n];
+                g += ct * Z[i + r * n];
+            }
+            G[o + r * p] = g;
+        }
+    free(Y);
+    free(Z);
+}
+
+static void test_modal_fast_vs_hess(void **state)
+{
+    (void)state;
+    rng_seed(21);
+    const size_t n = 60, m = 3, p = 5, nw = 40;
+    double *T, *Lm, *A = modal_plant(n, 0.2, &T, &Lm);
+    double *B = rmat(n, m), *C = rmat(p, n), *D = rmat(p, m), *w = logspace(nw, 0.5, 60.0);
+    rq_frf_plan *ph, *pm;
+    assert_int_equal(rq_frf_plan_ss(n, m, p, A, n, B, n, C, p, D, p, 0, &ph), RQ_OK);
+    assert_int_equal(rq_frf_plan_ss(n, m, p, A, n, B, n, C, p, D, p, RQ_FRF_MODAL_FAST, &pm), RQ_OK);
+    assert_string_equal(rq_frf_plan_path(ph), "hessenberg");
+    assert_string_equal(rq_frf_plan_path(pm), "eigenvectors");
+    assert_true(rq_frf_plan_kappa(ph) == 0.0);
+    double kappa = rq_frf_plan_kappa(pm);
+    assert_true(kappa >= 1.0 && kappa <= RQ_FRF_MODAL_KAPPA_MAX);
+    rq_cplx *Gh = malloc(nw * p * m * sizeof *Gh), *Gm = malloc(nw * p * m * sizeof *Gm);
+    rq_cplx *R = malloc(p * m * sizeof *R);
+    double *rh = malloc(nw * sizeof *rh), *rm = malloc(nw * sizeof *rm);
+    assert_int_equal(rq_frf_eval_many(ph, nw, w, Gh, p, 2, rh), RQ_OK);
+    assert_int_equal(rq_frf_eval_many(pm, nw, w, Gm, p, 2, rm), RQ_OK);
+    double e_hm = 0.0, e_m = 0.0, e_h = 0.0;
+    for (size_t k = 0; k < nw; k++) {
+        modal_exact(n, m, p, T, Lm, B, C, D, w[k], R);
+        e_hm = fmax(e_hm, relerr(p, m, Gm + k * p * m, Gh + k * p * m));
+        e_m = fmax(e_m, relerr(p, m, Gm + k * p * m, R));
+        e_h = fmax(e_h, relerr(p, m, Gh + k * p * m, R));
+        assert_true(rm[k] > 0.0 && rm[k] <= 1.0);
+    }
+    print_message("modal form n=%zu, kappa(V) %.3g: vs Hessenberg %.2e, vs exact %.2e (Hessenberg %.2e)\n",
+                  n, kappa, e_hm, e_m, e_h);
+    assert_true(e_hm <= 1e-10);
+    assert_true(e_m <= 1e-10);
+    assert_true(e_h <= 1e-10);
+    /* the poles are the eigenvalues either way */
+    size_t nph, npm;
+    double *hr, *hi, *mr, *mi;
+    assert_int_equal(rq_frf_plan_poles(ph, &nph, &hr, &hi), RQ_OK);
+    assert_int_equal(rq_frf_plan_poles(pm, &npm, &mr, &mi), RQ_OK);
+    assert_int_equal(nph, npm);
+    for (size_t k = 0; k < npm; k++) { /* every modal-form pole is a Hessenberg pole */
+        double best = HUGE_VAL;
+        for (size_t q = 0; q < nph; q++) best = fmin(best, hypot(mr[k] - hr[q], mi[k] - hi[q]));
+        assert_true(best <= 1e-9 * hypot(mr[k], mi[k]));
+    }
+    rq_free(hr);
+    rq_free(hi);
+    rq_free(mr);
+    rq_free(mi);
+    /* the same bits from every kernel */
+    rq_frf_plan *pp;
+    assert_int_equal(rq_frf_plan_ss(n, m, p, A, n, B, n, C, p, D, p,
+                                    RQ_FRF_MODAL_FAST | RQ_FRF_PORTABLE, &pp), RQ_OK);
+    rq_cplx *Gp = malloc(nw * p * m * sizeof *Gp);
+    double *rp = malloc(nw * sizeof *rp);
+    assert_int_equal(rq_frf_eval_many(pp, nw, w, Gp, p, 1, rp), RQ_OK);
+    assert_memory_equal(Gp, Gm, nw * p * m * sizeof *Gp);
+    assert_memory_equal(rp, rm, nw * sizeof *rp);
+    rq_frf_plan_free(pp);
+    free(Gp);
+    free(rp);
+    rq_frf_plan_free(ph);
+    rq_frf_plan_free(pm);
+    free(A);
+    free(T);
+    free(Lm);
+    rq_free(B);
+    rq_free(C);
+    rq_free(D);
+    free(w);
+    free(Gh);
+    free(Gm);
+    free(R);
+    free(rh);
+    free(rm);
+}
+
+/* Plants the modal form must not take: a Jordan block (defective A) and a
+ * cluster of two poles 1e-9 apart with nearly parallel eigenvectors; both
+ * fall back to the Hessenberg plan (the same bits as asking for it) and
+ * match the closed form.  A repeated eigenvalue with orthogonal
+ * eigenvectors (A = -2 I) is fine and takes the modal form. */
+static void test_modal_fast_fallback(void **state)
+{
+    (void)state;
+    rng_seed(22);
+    const size_t n = 4, m = 1, p = 4, nw = 7;
+    double *w = logspace(nw, 0.1, 10.0);
+    /* [J 0; 0 K]: J = [-3 1; 0 -3] (defective), K = [-1 e; 0 -1-d], rotated
+     * by a random orthogonal-ish similarity (Householder) */
+    struct {
+        double a01, a11, a23, a33;
+        const char *what;
+    } cs[2] = {{1.0, -3.0, 0.0, -5.0, "Jordan block"}, {0.0, -4.0, 1e3, -1.0 - 1e-9, "clustered"}};
+    for (int c = 0; c < 2; c++) {
+        double L[16] = {0};
+        L[0] = -3.0;
+        L[0 + 1 * 4] = cs[c].a01;
+        L[1 + 1 * 4] = cs[c].a11;
+        L[2 + 2 * 4] = -1.0;
+        L[2 + 3 * 4] = cs[c].a23;
+        L[3 + 3 * 4] = cs[c].a33;
+        double v[4], nv = 0.0, A[16], H[16];
+        for (int i = 0; i < 4; i++) {
+            v[i] = urand();
+            nv += v[i] * v[i];
+        }
+        for (int i = 0; i < 4; i++) v[i] /= sqrt(nv);
+        for (int i = 0; i < 4; i++) /* Hh = I - 2 v v^T; A = Hh L Hh */
+            for (int j = 0; j < 4; j++) H[i + j * 4] = (i == j) - 2.0 * v[i] * v[j];
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                double s = 0.0;
+                for (int k = 0; k < 4; k++)
+                    for (int q = 0; q < 4; q++) s += H[i + k * 4] * L[k + q * 4] * H[q + j * 4];
+                A[i + j * 4] = s;
+            }
+        double B[4] = {1.0, -0.5, 0.25, 2.0}, C[16];
+        for (int k = 0; k < 16; k++) C[k] = (k % 5 == 0) + 0.1 * urand();
+        rq_frf_plan *ph, *pm;
+        assert_int_equal(rq_frf_plan_ss(n, m, p, A, n, B, n, C, p, NULL, 1, 0, &ph), RQ_OK);
+        assert_int_equal(rq_frf_plan_ss(n, m, p, A, n, B, n, C, p, NULL, 1, RQ_FRF_MODAL_FAST, &pm),
+                         RQ_OK);
+        print_message("%s: path %s, kappa(V) %.3g\n", cs[c].what, rq_frf_plan_path(pm),
+                      rq_frf_plan_kappa(pm));
+        assert_string_equal(rq_frf_plan_path(pm), "hessenberg");
+        assert_true(rq_frf_plan_kappa(pm) > RQ_FRF_MODAL_KAPPA_MAX);
+        rq_cplx Gh[7 * 4], Gm[7 * 4];
+        double rh[7], rm[7];
+        assert_int_equal(rq_frf_eval_many(ph, nw, w, Gh, p, 1, rh), RQ_OK);
+        assert_int_equal(rq_frf_eval_many(pm, nw, w, Gm, p, 1, rm), RQ_OK);
+        assert_memory_equal(Gh, Gm, sizeof Gh);
+        assert_memory_equal(rh, rm, sizeof rh);
+        for (size_t k = 0; k < nw; k++) { /* closed form: Hh (s - L)^-1 Hh B */
+            rq_cplx s = I * w[k], y[4], z[4];
+            for (int i = 0; i < 4; i++) {
+                y[i] = 0.0;
+                for (int j = 0; j < 4; j++) y[i] += H[i + j * 4] * B[j];
+            }
+            /* upper triangular (s - L) z = y, back substitution */
+            for (int i = 3; i >= 0; i--) {
+                rq_cplx t = y[i];
+                for (int j = i + 1; j < 4; j++) t += L[i + j * 4] * z[j];
+                z[i] = t / (s - L[i + i * 4]);
+            }
+            rq_cplx x[4], R[4];
+            for (int i = 0; i < 4; i++) {
+                x[i] = 0.0;
+                for (int j = 0; j < 4; j++) x[i] += H[i + j * 4] * z[j];
+            }
+            for (int o = 0; o < 4; o++) {
+                R[o] = 0.0;
+                for (int i = 0; i < 4; i++) R[o] += C[o + i * 4] * x[i];
+            }
+            assert_true(relerr(p, m, Gm + k * p, R) <= 1e-10);
+        }
+        rq_frf_plan_free(ph);
+        rq_frf_plan_free(pm);
+    }
+    /* A = -2 I: one eigenvalue four times, V = I */
+    double A[16] = {0}, B[4] = {1.0, 2.0, 3.0, 4.0}, C[4] = {1.0, 1.0, 1.0, 1.0};
+    for (int i = 0; i < 4; i++) A[i + i * 4] = -2.0;
+    rq_frf_plan *pm;
+    assert_int_equal(rq_frf_plan_ss(4, 1, 1, A, 4, B, 4, C, 1, NULL, 1, RQ_FRF_MODAL_FAST, &pm), RQ_OK);
+    assert_string_equal(rq_frf_plan_path(pm), "eigenvectors");
+    rq_cplx G;
+    double rc;
+    assert_int_equal(rq_frf_eval(pm, 3.0, &G, 1, &rc), RQ_OK);
+    assert_true(cabs(G - 10.0 / (3.0 * I + 2.0)) <= 1e-14 * cabs(G));
+    rq_frf_plan_free(pm);
+    /* an undamped pole: the frequency on it fails, as on the Hessenberg path */
+    double w0 = 2.0 * M_PI * 3.7, A2[4] = {0.0, -w0 * w0, 1.0, 0.0}, B2[2] = {0.0, 1.0};
+    double C2[2] = {1.0, 0.0};
+    assert_int_equal(rq_frf_plan_ss(2, 1, 1, A2, 2, B2, 2, C2, 1, NULL, 1, RQ_FRF_MODAL_FAST, &pm),
+                     RQ_OK);
+    assert_string_equal(rq_frf_plan_path(pm), "eigenvectors");
+    assert_int_equal(rq_frf_eval(pm, w0, &G, 1, &rc), RQ_ERR_NUMERIC);
+    assert_true(rc < RQ_FRF_RCOND_MIN && G == 0.0);
+    assert_int_equal(rq_frf_eval(pm, 0.5 * w0, &G, 1, &rc), RQ_OK);
+    assert_true(cabs(G - 1.0 / (w0 * w0 * 0.75)) < 1e-12 * cabs(G));
+    rq_frf_plan_free(pm);
+    free(w);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -863,6 +1125,7 @@ int main(void)
         cmocka_unit_test(test_kernels_bitwise),    cmocka_unit_test(test_kernel_env),
         cmocka_unit_test(test_on_pole),            cmocka_unit_test(test_unstable_reported),
         cmocka_unit_test(test_bad_input),          cmocka_unit_test(test_alloc_failures),
+        cmocka_unit_test(test_modal_fast_vs_hess), cmocka_unit_test(test_modal_fast_fallback),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
