@@ -904,6 +904,13 @@ RQ_API size_t rq_frf_table_points(const rq_frf_table *t);
 RQ_API void rq_frf_table_entry(const rq_frf_table *t, size_t i, const char **drive, const char **output,
                         const char **quantity, const double **re, const double **im);
 RQ_API void rq_frf_table_free(rq_frf_table *t);
+/* How a plant's responses were evaluated: "hessenberg" (a state space:
+ * Hessenberg solves), "eigenvectors" (a state space in modal form: chosen
+ * when it costs less for the number of frequencies and its eigenvector
+ * matrix is well conditioned; RQ_FRF_PATH=hessenberg|eigenvectors in the
+ * environment overrides the choice, the guard still applies), "modal" (a
+ * modal plant), "dense" (second order, complex LU); NULL for a study. */
+RQ_API const char *rq_frf_table_method(const rq_frf_table *t);
 /* The `kind:` of a file (NULL after reporting errors on s). */
 RQ_API const char *rq_document_kind(rq_session *s, const char *path);
 /* 1 when the file's top-level mapping has key (0 also after errors on s). */

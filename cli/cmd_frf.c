@@ -195,6 +195,7 @@ static int model_frf(const rq_cli_parser *p, const rq_cli_limits *lim, const cha
         rq_jsonw_obj_begin(&w);
         rq_jsonw_kstr(&w, "model", file);
         if (config) rq_jsonw_kstr(&w, "configuration", config);
+        if (rq_frf_table_method(t)) rq_jsonw_kstr(&w, "method", rq_frf_table_method(t));
         rq_jsonw_key(&w, "frequency_hz");
         rq_jsonw_numarr(&w, f, nf, 1);
         rq_jsonw_key(&w, "responses");
@@ -221,7 +222,9 @@ static int model_frf(const rq_cli_parser *p, const rq_cli_limits *lim, const cha
         rq_jsonw_end(&w);
         if (w.nonfinite) rc = 1;
     } else if (rc == 0) {
-        if (!csv) printf("# %s: response per newton at the drive; %s\n", file, "|value| and phase (deg)");
+        if (!csv)
+            printf("# %s: response per newton at the drive; %s%s%s\n", file, "|value| and phase (deg)",
+                   rq_frf_table_method(t) ? "; method: " : "", rq_frf_table_method(t) ? rq_frf_table_method(t) : "");
         printf(csv ? "frequency_hz" : "%14s", csv ? "" : "frequency_Hz");
         for (size_t i = 0; i < n; i++) {
             if (!keep[i]) continue;

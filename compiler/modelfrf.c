@@ -23,7 +23,10 @@ struct rq_frf_table {
     char **drive, **output;
     const char **quantity;
     double *re, *im; /* n x nf, entry-major */
+    const char *method; /* a plant's evaluation path (rq_frf_plan_path), NULL for a study */
 };
+
+const char *rq_frf_table_method(const rq_frf_table *t) { return t->method; }
 
 void rq_frf_table_free(rq_frf_table *t)
 {
@@ -172,7 +175,7 @@ static rq_status model_frf(rq_session *s, const char *path, const char *config, 
         if (!rows || !G || !t) goto done;
         for (size_t i = 0; i < p; i++) rows[i] = i;
         size_t bad = 0;
-        rc = rq_plant_receptance(plant, p, rows, nds, din, nf, w, G, p, 0, NULL, &bad, NULL);
+        rc = rq_plant_receptance_auto(plant, p, rows, nds, din, nf, w, G, p, 0, NULL, &bad, &t->method);
         if (rc != RQ_OK) {
             if (rc == RQ_ERR_NUMERIC) snprintf(err, errlen, "%.6g Hz is a pole of the plant", f_hz[bad]);
             goto done;

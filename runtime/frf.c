@@ -201,15 +201,24 @@ double rq_frf_plan_kappa(const rq_frf_plan *plan)
     return pl->kappa;
 }
 
+unsigned rq_frf_path_flags(size_t n, size_t m, size_t p, size_t nw)
+{
+    const char *env = getenv("RQ_FRF_PATH");
+    if (env && strcmp(env, "hessenberg") == 0) return 0;
+    if (env && strcmp(env, "eigenvectors") == 0) return RQ_FRF_MODAL_FAST;
+    return rq_frf_modal_pays(n, m, p, nw) ? RQ_FRF_MODAL_FAST : 0;
+}
+
 int rq_frf_modal_pays(size_t n, size_t m, size_t p, size_t nw)
 {
-    /* Flop counts, weighted by the rates measured by bench/bench_frf_paths.c:
-     * eigenvectors (dgeev) + LU of V ~ 27 n^3 at about half the rate of the
-     * reduction (10/3 n^3) and the Hessenberg solves (4 n^2 (m + 2) per
-     * frequency); the modal form costs 8 n p m per frequency. */
+    /* CPU time, in units of the Hessenberg plan's n^3 (about 3.2e-10 n^3 s
+     * on the development machine, one thread): bench/bench_frf_paths.c at
+     * n = 1000 and 2000 measured the eigenvectors + LU of V at 2.9 n^3, a
+     * Hessenberg solve at 0.71 n^2 (m + 2) and a modal-form frequency at
+     * 3.1 n p m. */
     double N = (double)n, M = (double)m, P = (double)p, W = (double)nw;
-    double modal = 2.0 * 27.0 * N * N * N + W * 8.0 * N * P * M;
-    double hess = 10.0 / 3.0 * N * N * N + W * 4.0 * N * N * (M + 2.0);
+    double modal = 2.9 * N * N * N + W * 3.1 * N * P * M;
+    double hess = N * N * N + W * 0.71 * N * N * (M + 2.0);
     return n > 0 && modal < hess;
 }
 size_t rq_frf_plan_order(const rq_frf_plan *plan) { return plan->n; }

@@ -118,9 +118,14 @@ const char *rq_frf_plan_path(const rq_frf_plan *plan);
  * failed; HUGE_VAL for a singular V), 0 when the plan did not compute it. */
 double rq_frf_plan_kappa(const rq_frf_plan *plan);
 /* 1 when, for n states, m inputs, p outputs and nw frequencies, the modal
- * form is expected to cost less than the Hessenberg path (a flop model
- * weighted by measured rates; see bench/bench_frf_paths.c). */
+ * form is expected to cost less CPU time than the Hessenberg path (a cost
+ * model with the rates bench/bench_frf_paths.c measured). */
 int rq_frf_modal_pays(size_t n, size_t m, size_t p, size_t nw);
+/* The plan flags of a state space evaluated at nw frequencies:
+ * RQ_FRF_MODAL_FAST when rq_frf_modal_pays, else 0, unless the environment
+ * variable RQ_FRF_PATH says hessenberg (0) or eigenvectors (always try the
+ * modal form; its guard still applies); read at each call, like RQ_KERNEL. */
+unsigned rq_frf_path_flags(size_t n, size_t m, size_t p, size_t nw);
 size_t rq_frf_plan_order(const rq_frf_plan *plan); /* states, DOFs or modes */
 size_t rq_frf_plan_inputs(const rq_frf_plan *plan);
 size_t rq_frf_plan_outputs(const rq_frf_plan *plan);

@@ -74,10 +74,33 @@ static rq_cplx jw_pow(double omega, int order)
     return r;
 }
 
+static rq_status receptance(const rq_plant *p, size_t nrows, const size_t *rows, size_t ncols,
+                            const size_t *cols, size_t nw, const double *omega, rq_cplx *G,
+                            size_t ld, int nthreads, double *rcond_min, size_t *bad,
+                            struct rq_frf_plan **keep, int auto_path, const char **path);
+
 rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *rows, size_t ncols,
                               const size_t *cols, size_t nw, const double *omega, rq_cplx *G,
                               size_t ld, int nthreads, double *rcond_min, size_t *bad,
                               struct rq_frf_plan **keep)
+{
+    return receptance(p, nrows, rows, ncols, cols, nw, omega, G, ld, nthreads, rcond_min, bad, keep,
+                      0, NULL);
+}
+
+rq_status rq_plant_receptance_auto(const rq_plant *p, size_t nrows, const size_t *rows, size_t ncols,
+                                   const size_t *cols, size_t nw, const double *omega, rq_cplx *G,
+                                   size_t ld, int nthreads, double *rcond_min, size_t *bad,
+                                   const char **path)
+{
+    return receptance(p, nrows, rows, ncols, cols, nw, omega, G, ld, nthreads, rcond_min, bad, NULL,
+                      1, path);
+}
+
+static rq_status receptance(const rq_plant *p, size_t nrows, const size_t *rows, size_t ncols,
+                            const size_t *cols, size_t nw, const double *omega, rq_cplx *G,
+                            size_t ld, int nthreads, double *rcond_min, size_t *bad,
+                            struct rq_frf_plan **keep, int auto_path, const char **path)
 {
     if (keep) *keep = NULL;
     rq_status st = RQ_OK;
@@ -98,7 +121,8 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
             for (size_t i = 0; i < nrows; i++) Cs[i + k * nrows] = p->C[rows[i] + k * p->p];
         for (size_t j = 0; j < ncols; j++)
             for (size_t i = 0; i < nrows; i++) Ds[i + j * nrows] = p->D ? p->D[rows[i] + cols[j] * p->p] : 0.0;
-        st = rq_frf_plan_ss(n, ncols, nrows, p->A, n, Bs, n, Cs, nrows, Ds, nrows, 0, &plan);
+        unsigned fl = auto_path ? rq_frf_path_flags(n, ncols, nrows, nw) : 0;
+        st = rq_frf_plan_ss(n, ncols, nrows, p->A, n, Bs, n, Cs, nrows, Ds, nrows, fl, &plan);
     } else {
         /* V^T q at the rows, V f at the columns */
         Bs = rq_malloc(n * ncols * sizeof *Bs);
@@ -136,6 +160,7 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
         }
     }
     if (st != RQ_OK) goto done;
+    if (path) *path = rq_frf_plan_path(plan);
     double *rc = rq_malloc(nw * sizeof *rc);
     if (!rc) {
         st = RQ_ERR_NOMEM;

@@ -81,6 +81,13 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
                               const size_t *cols, size_t nw, const double *omega, rq_cplx *G,
                               size_t ld, int nthreads, double *rcond_min, size_t *bad,
                               struct rq_frf_plan **keep);
+/* rq_plant_receptance with the state-space path chosen by rq_frf_path_flags
+ * (runtime/frf.h: the modal form when it pays and its guard passes); *path
+ * (may be NULL) receives the plan's rq_frf_plan_path. */
+rq_status rq_plant_receptance_auto(const rq_plant *p, size_t nrows, const size_t *rows, size_t ncols,
+                                   const size_t *cols, size_t nw, const double *omega, rq_cplx *G,
+                                   size_t ld, int nthreads, double *rcond_min, size_t *bad,
+                                   const char **path);
 
 /* The plant as E(s) z = Bin f,  d = Cout z (nz = rq_plant_unknowns
  * unknowns; displacement at outputs rows[], forces at inputs cols[]): fills
