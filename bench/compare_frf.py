@@ -15,6 +15,12 @@ OPENBLAS_NUM_THREADS = the number of cores, which is also what rideq uses):
   scipy-hess   SciPy Hessenberg variant: scipy.linalg.hessenberg once, then
                solve_banded((1, n-1), ...) per frequency (LAPACK zgbsv on the
                Hessenberg form: O(n^2) per frequency and right-hand side)
+  scipy-eig    SciPy eigen-decomposition (modal) path: scipy.linalg.eig(A)
+               and V^-1 B once (LAPACK dgeev, zgesv), then
+               (C V) diag(1/(jw - lambda)) (V^-1 B) per frequency
+  rideq-eig    rideq's own modal form forced (RQ_FRF_PATH=eigenvectors: the
+               eigenvectors of the balanced A and their condition estimate,
+               then O(p n m) per frequency); the whole process, like rideq
 
 Times are medians of --runs runs (rideq: separate processes; the others:
 repeats inside one process, so their start-up and file reading are not
@@ -152,16 +158,39 @@ def worker_numpy(mat, w, idx, runs):
     import numpy as np
     A, B, C = load_plant(mat)
     n = A.shape[0]
-    times = []
+    times, cpu = [], []
     for _ in range(runs):
         G = np.empty((len(idx), C.shape[0], B.shape[1]), complex)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for r, k in enumerate(idx):
             M = -A.astype(complex)
             M[np.diag_indices(n)] += 1j * w[k]
             G[r] = C @ np.linalg.solve(M, B)
         times.append(time.perf_counter() - t0)
-    return G, {"times": times}
+        cpu.append(time.process_time() - c0)
+    return G, {"times": times, "cpu": cpu}
+
+
+def worker_scipy_eig(mat, w, idx, runs):
+    """The eigen-decomposition path: A = V diag(lambda) V^-1 once, then
+    G = (C V) diag(1 / (jw - lambda)) (V^-1 B) per frequency."""
+    import numpy as np
+    import scipy.linalg
+    A, B, C = load_plant(mat)
+    times, t_eig, cpu = [], [], []
+    for _ in range(runs):
+        G = np.empty((len(idx), C.shape[0], B.shape[1]), complex)
+        t0, c0 = time.perf_counter(), time.process_time()
+        lam, V = scipy.linalg.eig(A, check_finite=False)
+        Y = scipy.linalg.solve(V, B.astype(complex), check_finite=False)
+        CV = C @ V
+        t1 = time.perf_counter()
+        for r, k in enumerate(idx):
+            G[r] = CV @ (Y / (1j * w[k] - lam)[:, None])
+        times.append(time.perf_counter() - t0)
+        t_eig.append(t1 - t0)
+        cpu.append(time.process_time() - c0)
+    return G, {"times": times, "hess": t_eig, "cpu": cpu}
 
 
 def worker_scipy(mat, w, idx, runs):
@@ -170,10 +199,10 @@ def worker_scipy(mat, w, idx, runs):
     A, B, C = load_plant(mat)
     n = A.shape[0]
     u = n - 1
-    times, t_hess = [], []
+    times, t_hess, cpu = [], [], []
     for _ in range(runs):
         G = np.empty((len(idx), C.shape[0], B.shape[1]), complex)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         H, Q = scipy.linalg.hessenberg(A, calc_q=True)
         Bt, Ct = Q.T @ B, C @ Q
         # band storage of -H for solve_banded((1, n-1)): ab[u + i - j, j] = M[i, j]
@@ -191,7 +220,8 @@ def worker_scipy(mat, w, idx, runs):
         t2 = time.perf_counter()
         times.append(t2 - t0)
         t_hess.append(t1 - t0)
-    return G, {"times": times, "hess": t_hess}
+        cpu.append(time.process_time() - c0)
+    return G, {"times": times, "hess": t_hess, "cpu": cpu}
 
 
 def worker_floor(mat, w, idx, runs):
@@ -248,7 +278,8 @@ def worker_main(argv):
     idx = [int(x) for x in argv[5].split(",")]
     f = np.loadtxt(freq, ndmin=1)
     w = 2 * np.pi * f
-    fn = {"numpy": worker_numpy, "scipy-hess": worker_scipy, "floor": worker_floor}[kind]
+    fn = {"numpy": worker_numpy, "scipy-hess": worker_scipy, "scipy-eig": worker_scipy_eig,
+          "floor": worker_floor}[kind]
     G, info = fn(mat, w, idx, int(runs))
     if G is not None:
         np.save(out + ".npy", G)
@@ -309,8 +340,8 @@ def main():
           "12 inputs, 40 outputs, %d frequencies 1-50 Hz, median of %d runs%s"
           % (machine(), T, os.cpu_count() or 1, nw, o.runs, "" if oct_cmd else "; Octave not installed: skipped"))
     rows, failed = [], False
-    hdr = "%6s %-11s %6s %10s %10s %10s %9s %10s %9s" % (
-        "n", "tool", "freqs", "median_s", "min_s", "process_s", "rss_MiB", "max_relerr", "x_rideq")
+    hdr = "%6s %-11s %6s %10s %10s %10s %9s %10s %9s %8s" % (
+        "n", "tool", "freqs", "median_s", "min_s", "process_s", "rss_MiB", "max_relerr", "x_rideq", "cpu_s")
     print(hdr)
     for n in sizes:
         yml = ensure_plant(o.work, n, inputs=12, mtx=not o.smoke)
@@ -324,22 +355,29 @@ def main():
         res = {}
         load = os.getloadavg()[0]
         # rideq: the whole process, runs times
-        jout = os.path.join(work, "rideq-n%d.json" % n)
-        walls, rss, cpu = [], 0.0, 0.0
-        for _ in range(o.runs):
-            wt, r, rc, c = run_measured([o.rideq, "frf", yml, "--drive", "all", "--freq", flist, "--json"],
-                                        stdout=jout)
-            if rc:
-                failed = True
-                break
-            walls.append(wt)
-            rss = max(rss, r)
-            cpu += c
-        if walls:
-            res["rideq"] = dict(G=read_rideq_json(jout, inputs, outputs, nw), idx=idx_all, times=walls,
-                                process=sum(walls), rss=rss, freqs=nw, cpu=cpu)
+        for kind, path in (("rideq", None), ("rideq-eig", "eigenvectors")):
+            jout = os.path.join(work, "%s-n%d.json" % (kind, n))
+            walls, rss, cpu, cpus = [], 0.0, 0.0, []
+            env = bench_env()
+            if path:
+                env["RQ_FRF_PATH"] = path
+            for _ in range(o.runs):
+                wt, r, rc, c = run_measured([o.rideq, "frf", yml, "--drive", "all", "--freq", flist, "--json"],
+                                            stdout=jout, env=env)
+                if rc:
+                    failed = True
+                    break
+                walls.append(wt)
+                rss = max(rss, r)
+                cpu += c
+                cpus.append(c)
+            if walls:
+                with open(jout) as fh:
+                    method = json.load(fh).get("method", "")
+                res[kind] = dict(G=read_rideq_json(jout, inputs, outputs, nw), idx=idx_all, times=walls,
+                                 process=sum(walls), rss=rss, freqs=nw, cpu=cpu, cpus=cpus, method=method)
         # python workers
-        for kind, idx in (("numpy", idx_d), ("scipy-hess", idx_d), ("floor", idx_all)):
+        for kind, idx in (("numpy", idx_d), ("scipy-hess", idx_d), ("scipy-eig", idx_all), ("floor", idx_all)):
             out = os.path.join(work, "%s-n%d" % (kind, n))
             wt, r, rc, c = run_measured([PY, os.path.abspath(__file__), "--worker", kind, mat, freq_file, out,
                                       str(o.runs), ",".join(map(str, idx))])
@@ -350,7 +388,7 @@ def main():
                 info = json.load(fh)
             G = np.load(out + ".npy") if kind != "floor" else None
             res[kind] = dict(G=G, idx=idx, info=info, times=info.get("times", []), process=wt, rss=r,
-                             freqs=len(idx), cpu=c)
+                             freqs=len(idx), cpu=c, cpus=info.get("cpu", []))
         # octave
         if oct_cmd:
             out = os.path.join(work, "octave-n%d.mat" % n)
@@ -370,6 +408,9 @@ def main():
             if kind in res and res[kind]["freqs"] < nw:
                 e = res[kind]
                 pre = e.get("prescale") or e["info"].get("hess") or [0.0] * len(e["times"])
+                if e.get("cpus"):  # the one-time part's CPU share taken as its wall share
+                    e["cpus"] = [c * (p + (t - p) * nw / e["freqs"]) / t
+                                 for c, t, p in zip(e["cpus"], e["times"], pre)]
                 e["times"] = [p + (t - p) * nw / e["freqs"] for t, p in zip(e["times"], pre)]
         ref = res.get("numpy")
         t_rq = median(res["rideq"]["times"]) if "rideq" in res else float("nan")
@@ -382,7 +423,7 @@ def main():
             G = np.array([e["G"][pos[k]] for k in r["idx"] if k in pos])
             R = np.array([r["G"][i] for i, k in enumerate(r["idx"]) if k in pos])
             return relerr(G, R)
-        for kind in ("rideq", "octave", "numpy", "scipy-hess"):
+        for kind in ("rideq", "rideq-eig", "octave", "numpy", "scipy-hess", "scipy-eig"):
             if kind not in res:
                 continue
             e = res[kind]
@@ -395,10 +436,14 @@ def main():
                        median_s=tm, min_s=min(e["times"]), max_s=max(e["times"]), process_s=e["process"],
                        peak_rss_mib=e["rss"], cpu_per_wall=e["cpu"] / e["process"], max_relerr=err,
                        relerr_vs_scipy_hess=err_h,
-                       ratio_to_rideq=tm / t_rq, loadavg_1min=load)
+                       cpu_s=median(e["cpus"]) if e.get("cpus") else float("nan"),
+                       method=e.get("method", ""),
+                       relerr_vs_rideq=compare(e, res.get("rideq")) if kind != "rideq" else float("nan"),
+                       ratio_to_rideq=tm / t_rq, loadavg_1min=os.getloadavg()[0])
             rows.append(row)
-            print("%6d %-11s %6d %10.4g %10.4g %10.4g %9.1f %10.2e %9.1f" % (
-                n, kind, e["freqs"], tm, row["min_s"], e["process"], e["rss"], err, row["ratio_to_rideq"]))
+            print("%6d %-11s %6d %10.4g %10.4g %10.4g %9.1f %10.2e %9.2f %8.4g" % (
+                n, kind, e["freqs"], tm, row["min_s"], e["process"], e["rss"], err, row["ratio_to_rideq"],
+                row["cpu_s"]))
         if "floor" in res:
             fi = res["floor"]["info"]
             rows.append(dict(n=n, tool="floor", threads=T, freqs=nw, freqs_timed=nw, runs=len(fi["hess"]), loadavg_1min=load,
@@ -413,9 +458,18 @@ def main():
             rows[-1]["bandwidth_s"] = fi["bandwidth_s"]
             rows[-1]["copy_gb_s"] = fi["copy_bytes_per_s"] * 1e-9
             rows[-1]["rideq_over_floor"] = t_rq / fi["floor_s"]
+            if "scipy-eig" in res:
+                se = res["scipy-eig"]
+                print("%6d %-11s rideq / scipy-eig compute %.3g (CPU %.3g); rideq-eig / scipy-eig %.3g; "
+                      "rideq / floor %.3g" % (
+                          n, "ratios", t_rq / median(se["times"]),
+                          median(res["rideq"]["cpus"]) / median(se["cpus"]) if se.get("cpus") else float("nan"),
+                          median(res["rideq-eig"]["times"]) / median(se["times"]) if "rideq-eig" in res else float("nan"),
+                          t_rq / fi["floor_s"]))
         sys.stdout.flush()
     cols = ["n", "tool", "threads", "freqs", "freqs_timed", "runs", "median_s", "min_s", "max_s", "process_s",
-            "peak_rss_mib", "cpu_per_wall", "max_relerr", "relerr_vs_scipy_hess", "ratio_to_rideq", "hess_s", "zgemm_gcmac_s", "bandwidth_s", "copy_gb_s", "rideq_over_floor", "loadavg_1min"]
+            "peak_rss_mib", "cpu_per_wall", "cpu_s", "max_relerr", "relerr_vs_scipy_hess", "relerr_vs_rideq",
+            "method", "ratio_to_rideq", "hess_s", "zgemm_gcmac_s", "bandwidth_s", "copy_gb_s", "rideq_over_floor", "loadavg_1min"]
     os.makedirs(os.path.dirname(o.csv), exist_ok=True)
     with open(o.csv + ".tmp", "w") as fh:
         fh.write(",".join(cols) + "\n")

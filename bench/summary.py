@@ -65,7 +65,17 @@ def main():
             elif n == 4000 or (n == 2000 and not tgt):
                 print("| FRF n = %d: %s time / rideq | %s× | – | – |" % (n, label, g(ratio)))
     for n in sizes:
+        se, rq = by.get((n, "scipy-eig")), by.get((n, "rideq"))
+        if se and rq and n in (2000, 4000):
+            ratio = num(rq["median_s"]) / num(se["median_s"])
+            print("| FRF n = %d: rideq whole process / SciPy eigen-decomposition compute | %s | ≤ 0.5 | %s |"
+                  % (n, g(ratio), "yes" if ratio <= 0.5 else "**no**"))
+    for n in sizes:
         fl, rq = by.get((n, "floor")), by.get((n, "rideq"))
+        if fl and rq and n in (2000, 4000) and by.get((n, "scipy-eig")):
+            ratio = num(rq["median_s"]) / num(fl["median_s"])
+            print("| FRF n = %d: rideq time / floor estimate (%s s) (issue 21) | %s× | ≤ 1.5× | %s |"
+                  % (n, g(fl["median_s"]), g(ratio), "yes" if ratio <= 1.5 else "**no**"))
         if fl and rq and n == 4000:
             ratio = num(fl.get("rideq_over_floor") or num(rq["median_s"]) / num(fl["median_s"]))
             print("| FRF n = %d: rideq time / floor estimate (%s s) | **%s×** | ≤ 3× | %s |"
@@ -91,16 +101,17 @@ def main():
     print("Times in seconds, median of %s runs; `freqs timed` < 200: timed on that many evenly spread"
           " frequencies and scaled (see above); error: max over frequencies of max|G − G_ref| / max|G_ref|,"
           " G_ref the NumPy direct solve.\n" % (frf[0]["runs"] if frf else "?"))
-    print("| n | tool | time (s) | × rideq | min–max (s) | freqs timed | peak RSS (MiB) | max rel. error | load (1 min) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| n | tool | time (s) | × rideq | CPU (s) | min–max (s) | freqs timed | peak RSS (MiB) | max rel. error | load (1 min) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for n in sizes:
-        for tool in ("rideq", "octave", "numpy", "scipy-hess"):
+        for tool in ("rideq", "rideq-eig", "octave", "numpy", "scipy-hess", "scipy-eig"):
             r = by.get((n, tool))
             if not r:
                 continue
             err = "(reference)" if tool == "numpy" else "%.2g" % num(r["max_relerr"])
-            print("| %d | %s | %s | %s | %s–%s | %s | %s | %s | %s |"
-                  % (n, tool, g(r["median_s"], 4), g(r["ratio_to_rideq"]), g(r["min_s"]), g(r["max_s"]),
+            print("| %d | %s | %s | %s | %s | %s–%s | %s | %s | %s | %s |"
+                  % (n, tool + (" (%s)" % r["method"] if r.get("method") else ""), g(r["median_s"], 4),
+                     g(r["ratio_to_rideq"]), g(r.get("cpu_s")), g(r["min_s"]), g(r["max_s"]),
                      r["freqs_timed"], g(r["peak_rss_mib"]), err, g(r.get("loadavg_1min"), 2)))
     print("\nFloor estimate (dgehrd + 200·n²·m complex multiply-adds at the measured zgemm rate):\n")
     print("| n | dgehrd (s) | zgemm (G cMAC/s) | floor (s) | bandwidth bound (s) | copy (GB/s) | rideq (s) | rideq / floor |")
