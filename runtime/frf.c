@@ -1485,11 +1485,7 @@ rq_status rq_frf_plan_poles(const rq_frf_plan *plan, size_t *np, double **re, do
         memcpy(wi, pl->li, n * sizeof *wi);
         *np = n;
     } else if (pl->kind == RQ_FRF_SS) {
-        double *H = rq_malloc_array(n * n, sizeof *H);
-        if (!H) goto fail;
-        for (size_t k = 0; k < n * n; k++) H[k] = -pl->negH[k];
-        st = la_status(rq_hess_eig(n, pl->ilo, pl->ihi, H, n, wr, wi));
-        rq_free(H);
+        st = la_status(rq_hess_eig(n, pl->ilo, pl->ihi, pl->negH, n, -1.0, wr, wi));
         if (st != RQ_OK) goto fail;
         *np = n;
     } else if (pl->kind == RQ_FRF_MODAL) {

@@ -161,8 +161,8 @@ rq_la_err rq_hess_reduce(size_t n, size_t ilo, size_t ihi, double *A, size_t lda
 
 /* ---- eigenvalues ----------------------------------------------------------------- */
 
-rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t ldh, double *wr,
-                      double *wi)
+rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t ldh, double sign,
+                      double *wr, double *wi)
 {
     if (!fits(n) || (n && ldh < n)) return RQ_LA_BADARG;
     if (n == 0) return RQ_LA_OK;
@@ -171,7 +171,7 @@ rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t 
     double *h = rq_malloc_array(n * n, sizeof *h);
     if (!h) return RQ_LA_NOMEM;
     for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++) h[i + j * n] = i <= j + 1 ? RQ_IJ(H, ldh, i, j) : 0.0;
+        for (size_t i = 0; i < n; i++) h[i + j * n] = i <= j + 1 ? sign * RQ_IJ(H, ldh, i, j) : 0.0;
     double q = 0.0, dummy = 0.0;
     lapack_int lo = li(ilo + 1), hi = li(ihi + 1);
     lapack_int info = LAPACKE_dhseqr_work(LAPACK_COL_MAJOR, 'E', 'N', li(n), lo, hi, h, li(n), wr,

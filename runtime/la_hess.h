@@ -40,11 +40,13 @@ void rq_hess_balance_cols(size_t n, size_t ilo, size_t ihi, const double *scale,
 rq_la_err rq_hess_reduce(size_t n, size_t ilo, size_t ihi, double *A, size_t lda, size_t m,
                          double *B, size_t ldb, size_t p, double *C, size_t ldc);
 
-/* Eigenvalues wr + i wi of the upper Hessenberg matrix H (copied) by the
- * small-bulge multishift QR algorithm (dhseqr, eigenvalues only).  Complex
- * pairs are adjacent, positive imaginary part first. */
-rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t ldh, double *wr,
-                      double *wi);
+/* Eigenvalues wr + i wi of the upper Hessenberg matrix sign * H (copied
+ * with the sign, sign = 1 or -1: so that a caller keeping -H needs no copy
+ * of its own) by the small-bulge multishift QR algorithm (dhseqr,
+ * eigenvalues only).  Complex pairs are adjacent, positive imaginary part
+ * first. */
+rq_la_err rq_hess_eig(size_t n, size_t ilo, size_t ihi, const double *H, size_t ldh, double sign,
+                      double *wr, double *wi);
 
 /* Eigenvalues wr + i wi and right eigenvectors of the n-by-n A (dgeev; A is
  * overwritten): V (ld ldv) in LAPACK's real form, column k the eigenvector
