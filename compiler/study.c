@@ -45,7 +45,19 @@ static void suggest_channel(rq_session *s, rq_diag *d, const rq_plant *pl, const
 static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
 {
     const rq_node *hs = rq_map_get(ld->root, "harmonics");
+    const rq_node *psd = rq_map_get(ld->root, "psd");
     int bad = 0;
+    /* random loads (issue 17, compiler/loadsc.c): a spectrum instead of harmonics */
+    if (psd && hs) {
+        rq_diag_note(s, rq_error(s, psd->span, "loads-kind", "the loads give both 'harmonics:' and 'psd:'"),
+                     "a loads file is either harmonic or random; rate them in two studies");
+        return -1;
+    }
+    if (psd) return rq_loads_psd(s, st, ld, psd);
+    if (!hs) {
+        rq_error(s, ld->root->span, "loads-kind", "the loads give neither 'harmonics:' nor 'psd:'");
+        return -1;
+    }
     st->h = rq_calloc(hs->n, sizeof *st->h);
     if (!st->h) return nomem(s);
     st->nh = hs->n;
@@ -559,6 +571,10 @@ static int load_band(rq_session *s, rq_rt_study *st, const rq_doc *ld)
 {
     const rq_node *rs = rq_map_get(ld->root, "rotor_speed");
     if (!rs) return 0;
+    if (st->psd) {
+        rq_error(s, rs->span, "rotor-speed", "a rotor-speed band needs harmonics; these loads are a spectrum");
+        return -1;
+    }
     const rq_node *pn = rq_map_get(rs, "param"), *bn = rq_map_get(rs, "band"), *sp = rq_map_get(rs, "speeds");
     rq_rt_band *b = &st->band;
     if (rq_scope_get(s, ld->scope, pn->text, &b->nominal) != 0) {

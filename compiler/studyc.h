@@ -43,4 +43,9 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *doc, rq_rt_study **out
 int rq_criteria_load(rq_session *s, rq_rt_study *st, const rq_doc *sd);
 int rq_kind_check_criteria(rq_session *s, const rq_doc *doc);
 
+/* `psd:` of a loads document (random loads, issue 17; loadsc.c) into
+ * st->psd, the plant inputs checked against st->plant (NULL: `rideq check`
+ * of the loads alone).  0, or -1 with errors on s. */
+int rq_loads_psd(rq_session *s, rq_rt_study *st, const rq_doc *ld, const rq_node *psd);
+
 #endif

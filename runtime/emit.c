@@ -15,6 +15,7 @@
 
 #include "atomic.h"
 #include "emit_band.h"
+#include "emit_psd.h"
 #include "emit_harmonics.h"
 #include "enumerate.h"
 #include "frf.h"
@@ -196,6 +197,7 @@ static int write_json(const rq_results *r, FILE *out)
     }
     rq_jsonw_arr_end(&w);
     rq_jsonw_obj_end(&w);
+    rq_emit_psd_json(&w, r);
     rq_jsonw_key(&w, "seats");
     rq_jsonw_arr_begin(&w, 0);
     for (size_t s = 0; s < st->nseats; s++) {
@@ -233,6 +235,7 @@ static int write_json(const rq_results *r, FILE *out)
         }
         rq_jsonw_obj_end(&w);
         rq_emit_conf_stations_json(&w, r, c);
+        rq_emit_conf_psd_json(&w, r, c);
         rq_jsonw_obj_end(&w);
     }
     rq_jsonw_obj_end(&w);
@@ -490,6 +493,7 @@ void rq_results_print_table(const rq_results *r, FILE *out)
             st->plant->form == RQ_PLANT_SS ? "states" : st->plant->form == RQ_PLANT_MCK ? "DOFs" : "modes", r->nunstable,
             r->nmarginal);
     rq_print_model(r, out);
+    rq_print_psd(r, out);
     for (size_t k = 0; k < r->npoles; k++) {
         const rq_frf_pole_note *pn = &r->poles[k];
         if (pn->flags & RQ_POLE_NEAR)

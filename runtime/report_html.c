@@ -439,6 +439,7 @@ static void html_plant_modes(rq_svg *w, const rep *R)
             double d = fabs(R->mode_f[k] - st->h[h].f_hz) / st->h[h].f_hz;
             if (d < dd) dd = d, hn = h;
         }
+        if (!st->nh) break; /* random loads: no harmonics */
         if (!(R->mode_f[k] <= 1.25 * st->h[hn].f_hz && R->mode_f[k] >= st->h[hn].f_hz / 1.25)) continue;
         if (!nnear++) {
             rq_page_open(w, "table", NULL);

@@ -67,6 +67,7 @@ struct rq_results {
     const char *const *override_path;
     const double *override_value;
     size_t nfailed;       /* configurations with a failure (partial results) */
+    struct rq_psd_result *psd; /* random loads (runtime/psd.h), or NULL */
 };
 
 /* Rate accelerations acc (3*nh) of one seat; hl (may be NULL) gets the

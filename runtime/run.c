@@ -9,6 +9,7 @@
 #include "frf.h"
 #include "la_hess.h"
 #include "mem.h"
+#include "psd.h"
 #include "results.h"
 
 rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r, rq_seat_health *hl)
@@ -120,6 +121,12 @@ void rq_rt_study_free(rq_rt_study *st)
     }
     rq_free(st->conf);
     rq_free(st->eval_occ);
+    if (st->psd) {
+        rq_free(st->psd->in);
+        rq_free(st->psd->f);
+        rq_free(st->psd->S);
+        rq_free(st->psd);
+    }
     rq_free(st);
 }
 
@@ -163,6 +170,7 @@ void rq_results_free(rq_results *r)
         rq_free(r->conf[c].band_worst_seat);
     }
     rq_free(r->conf);
+    rq_psd_result_free(r->psd);
     rq_free(r->poles);
     rq_free(r->occ);
     rq_free(r->pi);
@@ -237,6 +245,22 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
     if (!r->occ || !r->conf || !r->pi) goto fail;
     const unsigned char *want = o->occupied ? o->occupied : st->eval_occ;
     for (size_t s = 0; s < st->nseats; s++) r->occ[s] = st->seat[s].crew || !want || want[s];
+    if (st->psd) {
+        /* random loads (runtime/psd.c): the same coupled solve over a frequency grid */
+        for (size_t c = 0; c < st->nconf; c++) {
+            rq_conf_result *cr = &r->conf[c];
+            cr->name = st->conf[c].name;
+            cr->seat = rq_calloc(st->nseats + 1, sizeof *cr->seat);
+            cr->acc = rq_calloc(1, sizeof *cr->acc);
+            cr->sta = rq_calloc(1, sizeof *cr->sta);
+            if (!cr->seat || !cr->acc || !cr->sta) goto nomem;
+            if (st->rating.purpose == RQ_PURPOSE_HEALTH && !(cr->health = rq_calloc(st->nseats + 1, sizeof *cr->health)))
+                goto nomem;
+        }
+        if ((rc = rq_psd_run(st, o, r, err, errlen)) != RQ_OK) goto fail;
+        if ((rc = plant_poles(st, NULL, r)) != RQ_OK) goto fail;
+        goto relative;
+    }
     if (!o->monolithic && (rc = rq_interface_new(st, o->nthreads, &ifc, err, errlen)) != RQ_OK) {
         /* nothing is evaluated, but the plant's poles still say why */
         if (rc != RQ_ERR_NUMERIC || !o->keep_partial) goto fail;
@@ -296,6 +320,7 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
     /* the rotor-speed band (runtime/band.c); with rotor_speed: worst the
      * ratings above become the band's worst before VDV_rel is formed */
     if ((rc = rq_band_run(st, o, r, err, errlen)) != RQ_OK) goto fail;
+relative:
     /* VDV relative to the baseline at the same seat (paper Eq. 12); none
      * when the baseline itself failed */
     for (size_t c = 0; c < st->nconf && !r->conf[st->baseline].failure; c++)

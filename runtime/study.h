@@ -91,6 +91,20 @@ typedef struct rq_rt_criteria {
 /* "crew", "passenger", "station" (runtime/criteria.c). */
 const char *rq_criteria_class_name(int c);
 
+/* Random loads (`psd:` of a loads file, issue 17; compiler/loadsc.c,
+ * runtime/psd.c): the one-sided cross-spectral density matrix of the forces
+ * at nin plant inputs, S(f) (N^2/Hz, Hermitian positive semidefinite),
+ * tabulated at nf increasing frequencies and linear in f between them; zero
+ * outside [f[0], f[nf-1]]. */
+typedef struct rq_rt_psd {
+    size_t nin;
+    size_t *in;        /* plant input index of each force */
+    size_t nf;
+    double *f;         /* Hz, strictly increasing, > 0 */
+    rq_cplx *S;        /* S[k * nin * nin + i + j * nin] at f[k] */
+    double rtol;       /* relative accuracy of the integrals (1e-6 unless set) */
+} rq_rt_psd;
+
 typedef struct rq_rt_config {
     char *name;
     size_t ndev;
@@ -125,6 +139,7 @@ struct rq_study {
     size_t nstations;          /* stations: of the study */
     rq_rt_station *station;
     rq_rt_criteria *crit;      /* criteria: of the study, or NULL */
+    rq_rt_psd *psd;            /* psd: of the loads (random loads; nh is 0), or NULL */
 };
 typedef struct rq_study rq_rt_study;
 

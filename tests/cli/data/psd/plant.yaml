@@ -1,0 +1,5 @@
+rideq: 1
+kind: plant
+name: psd-sdof-plant
+source:
+  network: sdof.yaml
