@@ -807,6 +807,12 @@ typedef struct rq_iso_rate_request {
      * file read (negative when unknown); NULL for none. */
     void (*progress)(void *ctx, unsigned long long rows, double fraction);
     void *progress_ctx;
+    /* Applied in place to every block of nframes frames (nch interleaved
+     * samples, channel ch on axis[ch]) before it is rated; NULL for none.
+     * A floor record through a seat (issue 17) rates the seat surface this
+     * way.  Returns nonzero to stop the rating (RQ_ERR_NUMERIC). */
+    int (*filter)(void *ctx, double fs_hz, double *frames, size_t nframes, size_t nch, const rq_axis *axis);
+    void *filter_ctx;
 } rq_iso_rate_request;
 RQ_API void rq_iso_rate_request_init(rq_iso_rate_request *r);
 
@@ -970,6 +976,27 @@ RQ_API rq_status rq_results_write(const rq_results *r, const char *dir);
 RQ_API rq_status rq_results_write_partial(const rq_results *r, const char *dir);
 RQ_API void rq_results_print_table(const rq_results *r, FILE *out);
 RQ_API void rq_results_print_json(const rq_results *r, FILE *out);
+
+/* ---- floor-acceleration records (compiler/floorc.c, runtime/floor.c) ---- */
+/*
+ * A study whose `floor:` gives measured floor accelerations per seat (CSV,
+ * x, y, z in m/s^2) instead of a plant and loads (docs/studies.md, "Floor-
+ * acceleration records"): each seat and its occupant filter the record (an
+ * exact first-order-hold discretisation of the network relative to its
+ * floor), the seat surface is rated by the time-domain chain of `rideq iso
+ * rate`, and the floor as measured beside it, per configuration (a
+ * configuration may give its own seat map).  Streams: memory does not grow
+ * with the records' length.
+ */
+typedef struct rq_floor_rating rq_floor_rating;
+/* Load the study at path, read and rate every record; errors (positioned,
+ * in the study or the records) on s. */
+RQ_API rq_status rq_floor_study_run(rq_session *s, const char *path, rq_floor_rating **out);
+RQ_API void rq_floor_rating_free(rq_floor_rating *r);
+RQ_API void rq_floor_rating_print_table(const rq_floor_rating *r, FILE *out);
+RQ_API void rq_floor_rating_print_json(const rq_floor_rating *r, FILE *out);
+/* DIR/results.json (schemas/floor.output.schema.json), written atomically. */
+RQ_API rq_status rq_floor_rating_write(const rq_floor_rating *r, const char *dir);
 
 /* ---- batch (batch/batch.c, sweep.c, optimize.c; compiler/override.c) ---- */
 /*

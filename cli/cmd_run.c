@@ -184,6 +184,51 @@ static void partial_result(rq_results *r, const rq_study *st, const char *file, 
         fprintf(stderr, "rideq: error: cannot write the partial results to '%s': %s\n", outdir, strerror(errno));
 }
 
+/* A study of floor-acceleration records (`floor:`, issue 17): rated without
+ * a plant; results.json in DIR, the table (or JSON) on stdout. */
+static int run_floor(const char *file, const char *outdir, int json, const rq_cli_limits *lim)
+{
+    rq_session *s = rq_session_new();
+    if (!s) return 2;
+    rq_cli_limits_apply(lim, s);
+    rq_floor_rating *fr = NULL;
+    rq_floor_study_run(s, file, &fr);
+    int status = rq_cli_finish(s);
+    if (fr) status = 0; /* warnings only */
+    char *dflt = NULL, err[512];
+    if (fr && !outdir) outdir = dflt = default_outdir(file);
+    if (fr && (!outdir || rq_cli_check_outdir(s, outdir, "run") != 0)) status = 2;
+    rq_session_free(s);
+    rq_outset *set = NULL;
+    if (fr && !status && !(set = rq_outset_begin(outdir, err, sizeof err))) {
+        fprintf(stderr, "rideq: error: %s\n", err);
+        status = 1;
+    }
+    if (fr && !status) {
+        if (json) rq_floor_rating_print_json(fr, stdout);
+        else rq_floor_rating_print_table(fr, stdout);
+        rq_status wr = rq_floor_rating_write(fr, rq_outset_dir(set));
+        if (wr != RQ_OK) {
+            fprintf(stderr, "rideq: error: cannot write results to '%s': %s\n", outdir,
+                    wr == RQ_ERR_NUMERIC ? "a non-finite number in the results" : strerror(errno));
+            status = 1;
+        } else {
+            rq_outset *done = set;
+            set = NULL;
+            if (rq_outset_commit(done, err, sizeof err) != RQ_OK) {
+                fprintf(stderr, "rideq: error: %s\n", err);
+                status = 1;
+            } else if (!json) {
+                printf("\nwrote %s/results.json\n", outdir);
+            }
+        }
+    }
+    rq_outset_abort(set);
+    rq_floor_rating_free(fr);
+    free(dflt);
+    return fr || status ? status : 2;
+}
+
 int rq_cmd_run(int argc, char **argv)
 {
     const char *file = NULL, *outdir = NULL, *occupied = NULL;
@@ -313,7 +358,12 @@ int rq_cmd_run(int argc, char **argv)
         rq_session *ks = rq_session_new();
         int sweep = ks && (rq_document_has_key(ks, file, "sweep") || rq_document_has_key(ks, file, "population"));
         int opt = ks && rq_document_has_key(ks, file, "optimize");
+        int floor = ks && rq_document_has_key(ks, file, "floor");
         rq_session_free(ks);
+        if (floor && !sweep && !opt) {
+            if (nset) return rq_cli_usage_error(usage, "--set does not apply to a study of floor records");
+            return run_floor(file, outdir, json, &lim);
+        }
         if ((sweep || opt) && nset)
             return rq_cli_usage_error(usage, "--set applies to a single evaluation; %s is a %s: put the parameter in "
                                              "its %s section or in the study", file, sweep ? "sweep" : "tuning",

@@ -175,6 +175,18 @@ typedef struct ctx {
     rq_iso_report *rep;
 } ctx;
 
+/* Rate nfr frames, through the request's filter first if it has one. */
+static int push(const ctx *c, const rq_iso_rate_request *req, rq_iso_rater *r, double fs, double *frames, size_t nfr)
+{
+    if (req->filter) {
+        rq_axis axis[RQ_ISO_MAX_CHANNELS + 1];
+        for (size_t ch = 0; ch < c->nch; ch++) axis[ch] = c->rep->ch[ch].axis;
+        if (req->filter(req->filter_ctx, fs, frames, nfr, c->nch, axis)) return 1;
+    }
+    rq_iso_rater_push(r, frames, nfr);
+    return 0;
+}
+
 static rq_span at(const ctx *c, unsigned long long line, size_t col)
 {
     rq_pos p = {c->file, line > (unsigned long long)2147483647 ? 2147483647 : (int)line,
@@ -818,7 +830,7 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
                 if (!bad_rows) {
                     for (size_t ch = 0; ch < c->nch; ch++) frames[nfr * c->nch + ch] = vals[c->ch_slot[ch]];
                     if (++nfr == FRAME_BLOCK) {
-                        rq_iso_rater_push(r, frames, nfr);
+                        if (push(c, req, r, fs, frames, nfr)) goto filter_failed;
                         nfr = 0;
                     }
                 }
@@ -870,7 +882,7 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
                 for (size_t ch = 0; ch < c->nch; ch++)
                     frames[nfr * c->nch + ch] = pre[j * c->nslots + c->ch_slot[ch]];
                 if (++nfr == FRAME_BLOCK) {
-                    rq_iso_rater_push(r, frames, nfr);
+                    if (push(c, req, r, fs, frames, nfr)) goto filter_failed;
                     nfr = 0;
                 }
             }
@@ -886,7 +898,7 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
         rq_error(s, at(c, header_line, 1), "csv-rows", "no data rows after the header");
         goto done;
     }
-    if (nfr) rq_iso_rater_push(r, frames, nfr);
+    if (nfr && push(c, req, r, fs, frames, nfr)) goto filter_failed;
     rep->rows = rows;
     if (rep->fs_from_time && rows > 1) {
         double mean = (tprev - t0) / (double)(rows - 1);
@@ -899,6 +911,11 @@ rq_status rq_iso_rate_csv(rq_session *s, const char *path, const rq_iso_rate_req
     /* after the data, so that an error in it or an overflow is the one
      * reported */
     if (st == RQ_OK && check_rate(c, req, r, rep->fs_hz, rep->fs_from_time)) st = RQ_ERR_INPUT;
+    goto done;
+
+filter_failed:
+    /* the filter reported on the session (a seat filter that cannot run) */
+    st = RQ_ERR_NUMERIC;
     goto done;
 
 read_error:

@@ -347,6 +347,10 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
     return bad ? -1 : 0;
 }
 
+/* The seats of seat map sm into st (floor records, compiler/floorc.c: no
+ * plant, so nothing is attached). */
+int rq_study_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm) { return load_seats(s, st, sm); }
+
 /* ---- stations --------------------------------------------------------------- */
 
 /* `stations:` of the study (issue 16): named plant outputs rated without an

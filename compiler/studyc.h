@@ -48,4 +48,8 @@ int rq_kind_check_criteria(rq_session *s, const rq_doc *doc);
  * of the loads alone).  0, or -1 with errors on s. */
 int rq_loads_psd(rq_session *s, rq_rt_study *st, const rq_doc *ld, const rq_node *psd);
 
+/* The seats of a seat-map document into st (st->plant NULL: nothing is
+ * attached); study.c.  0, or -1 with errors on s. */
+int rq_study_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm);
+
 #endif

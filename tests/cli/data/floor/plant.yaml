@@ -1,0 +1,5 @@
+rideq: 1
+kind: plant
+name: floor-mass-plant
+source:
+  network: mass.yaml
