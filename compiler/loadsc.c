@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "front.h"
+#include "matread.h"
 #include "plant.h"
 #include "study.h"
 #include "studyc.h"
@@ -258,4 +259,163 @@ int rq_loads_psd(rq_session *s, rq_rt_study *st, const rq_doc *ld, const rq_node
             return -1;
         }
     return 0;
+}
+
+/* ---- load time histories ---------------------------------------------------- */
+/*
+ *   time_history:
+ *     file: hub.csv               # numbers only (CSV, '#' comments), or {mat: F.mat, variable: F}
+ *     fs: 500                     # Hz; or time: 1 (the 1-based column of the time, uniform to 1 %)
+ *     forces: {hub.z: 2, hub.x: 3}   # plant input: its 1-based column (N or N m)
+ *     periodic: true              # the record is one period (steady state); default false: a transient
+ *     pad: 30                     # transient: seconds of zeros appended so the response decays (default 30)
+ *     settle: 0                   # seconds of output ignored at the start (default 0)
+ */
+
+#define TH_FS_MIN 160.0 /* twice the top of the ISO 2631-1 band (80 Hz): the weighting needs it */
+
+static size_t th_mat_limit(const rq_session *s)
+{
+    long long v = rq_session_limit(s, RQ_LIMIT_MATRIX_ENTRIES);
+    return v > 0 ? (size_t)v : 0;
+}
+
+/* A positive-or-zero seconds value of key k (default dflt). */
+static int th_seconds(rq_session *s, const rq_doc *ld, const rq_node *th, const char *k, double dflt, double *out)
+{
+    const rq_node *n = rq_map_get(th, k);
+    *out = dflt;
+    if (!n) return 0;
+    if (rq_eval(s, ld->scope, n, out) != 0) return -1;
+    if (!(*out >= 0) || !(*out <= 1e6)) {
+        rq_error(s, n->span, "range", "'%s' is a time in seconds from 0 to 1e6, got %.17g", k, *out);
+        return -1;
+    }
+    return 0;
+}
+
+int rq_loads_time_history(rq_session *s, rq_rt_study *st, const rq_doc *ld, const rq_node *th)
+{
+    const rq_node *fn = rq_map_get(th, "file"), *fsn = rq_map_get(th, "fs"), *tn = rq_map_get(th, "time");
+    const rq_node *fo = rq_map_get(th, "forces"), *pe = rq_map_get(th, "periodic");
+    rq_rt_th *p = st->th = rq_calloc(1, sizeof *p);
+    if (!p) return nomem(s);
+    p->periodic = pe && pe->boolean;
+    if (th_seconds(s, ld, th, "pad", 30.0, &p->pad_s) != 0 || th_seconds(s, ld, th, "settle", 0.0, &p->settle_s) != 0)
+        return -1;
+    if ((fsn != NULL) == (tn != NULL)) {
+        rq_error(s, th->span, "time-history", "give the sampling rate as either 'fs:' or 'time:' (a time column)");
+        return -1;
+    }
+    /* the record */
+    rq_matrix m = {0, 0, NULL};
+    rq_read_err e = {0, 0, "", 0};
+    const rq_node *pathn = fn->type == RQ_MAP ? rq_map_get(fn, "mat") : fn;
+    const char *path = rq_path_join(s, ld->path, pathn->text);
+    if (!path) return nomem(s);
+    int rc;
+    size_t len = strlen(path);
+    if (fn->type == RQ_MAP)
+        rc = rq_matrix_read_mat(path, rq_map_get(fn, "variable")->text, th_mat_limit(s),
+                                rq_session_limit(s, RQ_LIMIT_FILE_BYTES), &m, &e);
+    else if (len > 4 && !strcmp(path + len - 4, ".csv"))
+        rc = rq_matrix_read_csv(path, th_mat_limit(s), rq_session_limit(s, RQ_LIMIT_FILE_BYTES), &m, &e);
+    else {
+        rq_error(s, fn->span, "file-kind", "a load time history is a .csv file or {mat: FILE.mat, variable: NAME}, got '%s'",
+                 fn->text);
+        return -1;
+    }
+    rq_data_file_add(s, path);
+    if (rc != 0) {
+        if (e.line > 0) {
+            rq_span sp = {{path, e.line, e.col > 0 ? e.col : 1}, {path, e.line, (e.col > 0 ? e.col : 1) + 1}};
+            rq_diag_context(s, rq_error(s, sp, "matrix", "%s", e.msg), fn->span, "while reading the load time history");
+        } else {
+            rq_error(s, fn->span, "matrix", "load time history: %s", e.msg);
+        }
+        rq_free(m.v);
+        return -1;
+    }
+    int bad = 0;
+    p->nt = m.rows;
+    if (m.rows < 2) {
+        rq_error(s, fn->span, "time-history", "a load time history needs at least 2 samples, got %zu", m.rows);
+        bad++;
+    }
+    /* the rate: given, or from the time column (uniform to 1 %) */
+    if (!bad && fsn) {
+        if (rq_eval(s, ld->scope, fsn, &p->fs) != 0) bad++;
+    } else if (!bad) {
+        double tc = 0;
+        if (rq_eval(s, ld->scope, tn, &tc) != 0) bad++;
+        else if (!(tc >= 1) || !(tc <= (double)m.cols) || tc != floor(tc)) {
+            rq_error(s, tn->span, "column", "the time column must be a column of the file, 1 to %zu, got %.17g", m.cols, tc);
+            bad++;
+        } else {
+            const double *t = m.v + ((size_t)tc - 1) * m.rows;
+            double dt = (t[m.rows - 1] - t[0]) / (double)(m.rows - 1);
+            for (size_t k = 1; k < m.rows && !bad; k++)
+                if (!(fabs(t[k] - t[k - 1] - dt) <= 0.01 * fabs(dt)) || !(dt > 0)) {
+                    rq_error(s, tn->span, "time-history",
+                             "the time column is not uniform: sample %zu is %.17g s after the one before, the mean "
+                             "interval is %.17g s",
+                             k + 1, t[k] - t[k - 1], dt);
+                    bad++;
+                }
+            if (!bad) p->fs = 1 / dt;
+        }
+    }
+    if (!bad && !(p->fs >= TH_FS_MIN && p->fs <= 1e7)) {
+        rq_diag_note(s, rq_error(s, fsn ? fsn->span : tn->span, "sample-rate",
+                                 "a sampling rate of %.6g Hz is too low for the ISO 2631-1 weighting", p->fs),
+                     "the weighting's band reaches 80 Hz: sample at %g Hz or more", TH_FS_MIN);
+        bad++;
+    }
+    size_t n = fo->n;
+    p->in = rq_calloc(n + 1, sizeof *p->in);
+    p->F = rq_calloc(n * m.rows + 1, sizeof *p->F);
+    if (!p->in || !p->F) {
+        rq_free(m.v);
+        return nomem(s);
+    }
+    for (size_t i = 0; i < n && !bad; i++) {
+        const rq_pair *fp = &fo->pairs[i];
+        long in = st->plant ? rq_plant_find_input(st->plant, fp->key->text) : 0;
+        if (in < 0) {
+            rq_diag *d = rq_error(s, fp->key->span, "unknown-channel", "the plant has no input '%s'", fp->key->text);
+            const char **c = rq_salloc(s, (st->plant->m + 1) * sizeof *c);
+            if (c) {
+                for (size_t k = 0; k < st->plant->m; k++) c[k] = st->plant->in_name[k];
+                rq_diag_suggest(s, d, fp->key->text, c, st->plant->m);
+            }
+            bad++;
+            continue;
+        }
+        double col = 0;
+        if (rq_eval(s, ld->scope, fp->val, &col) != 0) {
+            bad++;
+            continue;
+        }
+        if (!(col >= 1) || !(col <= (double)m.cols) || col != floor(col)) {
+            rq_error(s, fp->val->span, "column", "the file has %zu column%s; '%s' names column %.17g", m.cols,
+                     m.cols == 1 ? "" : "s", fp->key->text, col);
+            bad++;
+            continue;
+        }
+        for (size_t k = 0; k < i; k++)
+            if (fp->key->text && !strcmp(fo->pairs[k].key->text, fp->key->text)) bad++;
+        const double *v = m.v + ((size_t)col - 1) * m.rows;
+        for (size_t k = 0; k < m.rows; k++)
+            if (!(fabs(v[k]) <= RQ_LOAD_MAX)) {
+                rq_error(s, fp->val->span, "range", "sample %zu of '%s' is %.17g, beyond %g (N or N m)", k + 1,
+                         fp->key->text, v[k], RQ_LOAD_MAX);
+                bad++;
+                break;
+            }
+        p->in[p->nin] = (size_t)in;
+        memcpy(p->F + p->nin * m.rows, v, m.rows * sizeof *v);
+        p->nin++;
+    }
+    rq_free(m.v);
+    return bad ? -1 : 0;
 }

@@ -48,6 +48,13 @@ static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
     const rq_node *psd = rq_map_get(ld->root, "psd");
     int bad = 0;
     /* random loads (issue 17, compiler/loadsc.c): a spectrum instead of harmonics */
+    const rq_node *th = rq_map_get(ld->root, "time_history");
+    if (th && (hs || psd)) {
+        rq_diag_note(s, rq_error(s, th->span, "loads-kind", "the loads give '%s' and 'time_history:'", hs ? "harmonics:" : "psd:"),
+                     "a loads file gives one kind of excitation; rate them in two studies");
+        return -1;
+    }
+    if (th) return rq_loads_time_history(s, st, ld, th);
     if (psd && hs) {
         rq_diag_note(s, rq_error(s, psd->span, "loads-kind", "the loads give both 'harmonics:' and 'psd:'"),
                      "a loads file is either harmonic or random; rate them in two studies");
@@ -55,7 +62,7 @@ static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
     }
     if (psd) return rq_loads_psd(s, st, ld, psd);
     if (!hs) {
-        rq_error(s, ld->root->span, "loads-kind", "the loads give neither 'harmonics:' nor 'psd:'");
+        rq_error(s, ld->root->span, "loads-kind", "the loads give none of 'harmonics:', 'psd:' and 'time_history:'");
         return -1;
     }
     st->h = rq_calloc(hs->n, sizeof *st->h);
@@ -575,8 +582,9 @@ static int load_band(rq_session *s, rq_rt_study *st, const rq_doc *ld)
 {
     const rq_node *rs = rq_map_get(ld->root, "rotor_speed");
     if (!rs) return 0;
-    if (st->psd) {
-        rq_error(s, rs->span, "rotor-speed", "a rotor-speed band needs harmonics; these loads are a spectrum");
+    if (st->psd || st->th) {
+        rq_error(s, rs->span, "rotor-speed", "a rotor-speed band needs harmonics; these loads are %s",
+                 st->psd ? "a spectrum" : "a time history");
         return -1;
     }
     const rq_node *pn = rq_map_get(rs, "param"), *bn = rq_map_get(rs, "band"), *sp = rq_map_get(rs, "speeds");

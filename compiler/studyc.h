@@ -47,6 +47,9 @@ int rq_kind_check_criteria(rq_session *s, const rq_doc *doc);
  * st->psd, the plant inputs checked against st->plant (NULL: `rideq check`
  * of the loads alone).  0, or -1 with errors on s. */
 int rq_loads_psd(rq_session *s, rq_rt_study *st, const rq_doc *ld, const rq_node *psd);
+/* `time_history:` of a loads document (load time histories, issue 17;
+ * loadsc.c) into st->th.  0, or -1 with errors on s. */
+int rq_loads_time_history(rq_session *s, rq_rt_study *st, const rq_doc *ld, const rq_node *th);
 
 /* The seats of a seat-map document into st (st->plant NULL: nothing is
  * attached); study.c.  0, or -1 with errors on s. */

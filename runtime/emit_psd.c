@@ -8,11 +8,33 @@
 
 #include "emit_psd.h"
 #include "psd.h"
+#include "timesim.h"
+
+static void th_json(rq_jsonw *w, const rq_results *r)
+{
+    const rq_th_result *P = r->th;
+    const rq_rt_study *st = r->st;
+    rq_jsonw_key(w, "time_history");
+    rq_jsonw_obj_begin(w);
+    rq_jsonw_key(w, "inputs");
+    rq_jsonw_arr_begin(w, 1);
+    for (size_t i = 0; i < st->th->nin; i++) rq_jsonw_str(w, st->plant->in_name[st->th->in[i]]);
+    rq_jsonw_arr_end(w);
+    rq_jsonw_kstr(w, "method", "fft");
+    rq_jsonw_kbool(w, "periodic", P->periodic);
+    rq_jsonw_knum(w, "fs_hz", P->fs);
+    rq_jsonw_kint(w, "samples", (long long)P->nt);
+    rq_jsonw_kint(w, "transform", (long long)P->n);
+    rq_jsonw_kint(w, "frequencies", (long long)P->bins);
+    rq_jsonw_knum(w, "rated_s", P->rated_s);
+    rq_jsonw_obj_end(w);
+}
 
 void rq_emit_psd_json(rq_jsonw *w, const rq_results *r)
 {
     const rq_psd_result *P = r->psd;
     const rq_rt_study *st = r->st;
+    if (r->th) th_json(w, r);
     if (!P) return;
     rq_jsonw_key(w, "random_loads");
     rq_jsonw_obj_begin(w);
@@ -37,10 +59,38 @@ void rq_emit_psd_json(rq_jsonw *w, const rq_results *r)
     rq_jsonw_obj_end(w);
 }
 
+static void th_conf_json(rq_jsonw *w, const rq_results *r, size_t c)
+{
+    const rq_rt_study *st = r->st;
+    rq_jsonw_key(w, "time");
+    rq_jsonw_obj_begin(w);
+    for (size_t s = 0; s < st->nseats; s++) {
+        rq_jsonw_key(w, st->seat[s].name);
+        rq_jsonw_obj_begin(w);
+        for (int a = 0; a < 3; a++) {
+            const rq_th_axis *A = r->th->ax + (c * st->nseats + s) * 3 + (size_t)a;
+            char k[2] = {(char)('x' + a), 0};
+            rq_jsonw_key(w, k);
+            rq_jsonw_obj_begin(w);
+            rq_jsonw_knum(w, "a_w", A->a_w);
+            rq_jsonw_knum(w, "vdv", A->vdv);
+            rq_jsonw_knum(w, "mtvv", A->mtvv);
+            rq_jsonw_knum(w, "peak", A->peak);
+            rq_jsonw_knum(w, "crest_factor", A->crest_factor);
+            rq_jsonw_knum(w, "mtvv_ratio", A->mtvv_ratio);
+            rq_jsonw_knum(w, "vdv_ratio", A->vdv_ratio);
+            rq_jsonw_obj_end(w);
+        }
+        rq_jsonw_obj_end(w);
+    }
+    rq_jsonw_obj_end(w);
+}
+
 void rq_emit_conf_psd_json(rq_jsonw *w, const rq_results *r, size_t c)
 {
     const rq_psd_result *P = r->psd;
     const rq_rt_study *st = r->st;
+    if (r->th) th_conf_json(w, r, c);
     if (!P) return;
     rq_jsonw_key(w, "random");
     rq_jsonw_obj_begin(w);
@@ -68,6 +118,11 @@ void rq_emit_conf_psd_json(rq_jsonw *w, const rq_results *r, size_t c)
 
 void rq_print_psd(const rq_results *r, FILE *out)
 {
+    const rq_th_result *H = r->th;
+    if (H)
+        fprintf(out, "load time history: %zu force%s, %zu samples at %.6g Hz (%s, transform of %zu, %zu frequencies), %.6g s rated\n",
+                r->st->th->nin, r->st->th->nin == 1 ? "" : "s", H->nt, H->fs, H->periodic ? "periodic" : "transient",
+                H->n, H->bins, H->rated_s);
     const rq_psd_result *P = r->psd;
     if (!P) return;
     fprintf(out,

@@ -226,8 +226,8 @@ static size_t max_outputs_all(const rq_rt_study *st)
 }
 
 /* Every node's transfers into T through the interface ifc of study tmp. */
-static rq_status coupled_all(const ctx *C, const rq_rt_study *tmp, const rq_interface *ifc, int nthreads, rq_cplx *T,
-                             char *err, size_t errlen)
+static rq_status coupled_all(const ctx *C, const rq_rt_study *tmp, const rq_interface *ifc, const size_t *in,
+                             int nthreads, rq_cplx *T, char *err, size_t errlen)
 {
     size_t nw = rq_pool_workers(nthreads, tmp->nh), nP = ifc->nP, nS = ifc->nS, nin = C->nin;
     cjob J = {0};
@@ -249,7 +249,7 @@ static rq_status coupled_all(const ctx *C, const rq_rt_study *tmp, const rq_inte
         if (!(J.ws[w] = rq_malloc_array(per, sizeof **J.ws))) goto done;
     for (size_t j = 0; j < nin; j++) {
         size_t l = 0;
-        while (l < ifc->nL && ifc->L[l] != tmp->psd->in[j]) l++;
+        while (l < ifc->nL && ifc->L[l] != in[j]) l++;
         J.lcol[j] = nP + l;
     }
     rc = RQ_OK;
@@ -259,7 +259,7 @@ static rq_status coupled_all(const ctx *C, const rq_rt_study *tmp, const rq_inte
         for (size_t w = 0; w < nw; w++)
             if (J.rc[w] != RQ_OK && (!have || J.fail_task[w] < J.fail_task[best])) best = w, have = 1;
         rc = have ? J.rc[best] : RQ_ERR_NUMERIC;
-        if (have) snprintf(err, errlen, "%s (random loads)", J.msg[best]);
+        if (have) snprintf(err, errlen, "%s", J.msg[best]);
     }
 done:
     for (size_t w = 0; J.ws && w < nw; w++) rq_free(J.ws[w]);
@@ -273,39 +273,32 @@ done:
 
 /* Evaluate every panel of P[first..np) that has no values: one interface
  * for all their nodes, one coupled solve per configuration and input. */
-static rq_status eval_panels(ctx *C, const rq_run_options *o, panel *P, size_t first, size_t np, double **poles_re,
-                             double **poles_im, size_t *npoles, char *err, size_t errlen)
+rq_status rq_coupled_transfer(const rq_rt_study *st, const unsigned char *occ, size_t nin, const size_t *in, size_t nh,
+                              const double *f_hz, const rq_run_options *o, rq_cplx *T, size_t *npoles, double **poles_re,
+                              double **poles_im, char *err, size_t errlen)
 {
-    const rq_rt_study *st = C->st;
-    const rq_rt_psd *ps = st->psd;
-    size_t nin = C->nin, nnew = 0;
-    for (size_t p = first; p < np; p++) nnew += !P[p].v;
-    if (!nnew) return RQ_OK;
-    size_t nh = nnew * NK;
+    ctx Cs = {0}, *C = &Cs;
+    C->st = st;
+    C->occ = occ;
+    C->nc = st->nconf;
+    C->ns = st->nseats;
+    C->nin = nin;
+    C->nq = C->nc * C->ns;
     rq_status rc = RQ_ERR_NOMEM;
-    rq_rt_harmonic *h = rq_calloc(nh, sizeof *h);
-    size_t *ins = rq_malloc_array(nh * nin, sizeof *ins);
-    rq_cplx *amp = rq_malloc_array(nh * nin, sizeof *amp);
+    rq_rt_harmonic *h = rq_calloc(nh + 1, sizeof *h);
+    size_t *ins = rq_malloc_array(nh * nin + 1, sizeof *ins);
+    rq_cplx *amp = rq_malloc_array(nh * nin + 1, sizeof *amp);
     rq_cplx *acc = rq_malloc_array(3 * nh * st->nseats + 1, sizeof *acc);
-    /* T[((node * nc + c) * ns + s) * 3 + a) * nin + j] */
-    rq_cplx *T = rq_malloc_array(nh * C->nq * 3 * nin, sizeof *T);
-    rq_cplx *SF = rq_malloc_array(nin * nin, sizeof *SF), *u = rq_malloc_array(3 * nin, sizeof *u);
     rq_interface *ifc = NULL;
-    if (!h || !ins || !amp || !acc || !T || !SF || !u) goto done;
-    size_t q = 0;
-    for (size_t p = first; p < np; p++) {
-        if (P[p].v) continue;
-        for (int i = 0; i < NK; i++, q++) {
-            double x, wk, wgs;
-            node(P[p].a, P[p].b, i, &x, &wk, &wgs);
-            h[q].f_hz = x;
-            h[q].nf = nin;
-            h[q].in = ins + q * nin;
-            h[q].amp = amp + q * nin;
-            for (size_t j = 0; j < nin; j++) {
-                h[q].in[j] = ps->in[j];
-                h[q].amp[j] = 1.0;
-            }
+    if (!h || !ins || !amp || !acc) goto done;
+    for (size_t q = 0; q < nh; q++) {
+        h[q].f_hz = f_hz[q];
+        h[q].nf = nin;
+        h[q].in = ins + q * nin;
+        h[q].amp = amp + q * nin;
+        for (size_t j = 0; j < nin; j++) {
+            h[q].in[j] = in[j];
+            h[q].amp[j] = 1.0;
         }
     }
     rq_rt_study tmp = *st;
@@ -317,11 +310,10 @@ static rq_status eval_panels(ctx *C, const rq_run_options *o, panel *P, size_t f
         if (poles_re && !*poles_re && ifc->plan) {
             if ((rc = rq_frf_plan_poles(ifc->plan, npoles, poles_re, poles_im)) != RQ_OK) goto done;
         }
+        rc = coupled_all(C, &tmp, ifc, in, o->nthreads, T, err, errlen);
+        goto done;
     }
-    if (ifc) {
-        if ((rc = coupled_all(C, &tmp, ifc, o->nthreads, T, err, errlen)) != RQ_OK) goto done;
-    }
-    for (size_t j = 0; !ifc && j < nin; j++) {
+    for (size_t j = 0; j < nin; j++) {
         /* the monolithic check: unit force at input j alone */
         for (size_t k = 0; k < nh; k++)
             for (size_t i = 0; i < nin; i++) amp[k * nin + i] = i == j;
@@ -331,7 +323,7 @@ static rq_status eval_panels(ctx *C, const rq_run_options *o, panel *P, size_t f
             if (rc != RQ_OK) {
                 size_t n0 = strlen(err);
                 if (rc == RQ_ERR_NUMERIC && n0 < errlen)
-                    snprintf(err + n0, errlen - n0, " (configuration '%s', random loads)", st->conf[c].name);
+                    snprintf(err + n0, errlen - n0, " (configuration '%s')", st->conf[c].name);
                 goto done;
             }
             for (size_t k = 0; k < nh; k++)
@@ -339,6 +331,47 @@ static rq_status eval_panels(ctx *C, const rq_run_options *o, panel *P, size_t f
                     for (int a = 0; a < 3; a++)
                         T[(((k * C->nc + c) * C->ns + s) * 3 + (size_t)a) * nin + j] = acc[(size_t)a + 3 * (k + s * nh)];
         }
+    }
+    rc = RQ_OK;
+done:
+    rq_interface_free(ifc);
+    rq_free(h);
+    rq_free(ins);
+    rq_free(amp);
+    rq_free(acc);
+    return rc;
+}
+
+/* Evaluate every panel of P[first..np) that has no values: one interface
+ * for all their nodes, one coupled solve per configuration and node. */
+static rq_status eval_panels(ctx *C, const rq_run_options *o, panel *P, size_t first, size_t np, double **poles_re,
+                             double **poles_im, size_t *npoles, char *err, size_t errlen)
+{
+    const rq_rt_study *st = C->st;
+    const rq_rt_psd *ps = st->psd;
+    size_t nin = C->nin, nnew = 0;
+    for (size_t p = first; p < np; p++) nnew += !P[p].v;
+    if (!nnew) return RQ_OK;
+    size_t nh = nnew * NK;
+    rq_status rc = RQ_ERR_NOMEM;
+    double *fq = rq_malloc_array(nh, sizeof *fq);
+    /* T[((node * nc + c) * ns + s) * 3 + a) * nin + j] */
+    rq_cplx *T = rq_malloc_array(nh * C->nq * 3 * nin, sizeof *T);
+    rq_cplx *SF = rq_malloc_array(nin * nin, sizeof *SF), *u = rq_malloc_array(3 * nin, sizeof *u);
+    if (!fq || !T || !SF || !u) goto done;
+    size_t q = 0;
+    for (size_t p = first; p < np; p++) {
+        if (P[p].v) continue;
+        for (int i = 0; i < NK; i++, q++) {
+            double wk, wgs;
+            node(P[p].a, P[p].b, i, &fq[q], &wk, &wgs);
+        }
+    }
+    rc = rq_coupled_transfer(st, C->occ, nin, ps->in, nh, fq, o, T, npoles, poles_re, poles_im, err, errlen);
+    if (rc != RQ_OK) {
+        size_t n0 = strlen(err);
+        if (rc == RQ_ERR_NUMERIC && n0 < errlen) snprintf(err + n0, errlen - n0, " (random loads)");
+        goto done;
     }
     /* the weighted cross-spectra at every node */
     q = 0;
@@ -351,7 +384,7 @@ static rq_status eval_panels(ctx *C, const rq_run_options *o, panel *P, size_t f
         }
         P[p].v = v;
         for (int i = 0; i < NK; i++, q++) {
-            double f = h[q].f_hz;
+            double f = fq[q];
             rq_cplx W[3];
             for (int a = 0; a < 3; a++) {
                 double fac = 0, ph = 0;
@@ -383,11 +416,7 @@ static rq_status eval_panels(ctx *C, const rq_run_options *o, panel *P, size_t f
     }
     rc = RQ_OK;
 done:
-    rq_interface_free(ifc);
-    rq_free(h);
-    rq_free(ins);
-    rq_free(amp);
-    rq_free(acc);
+    rq_free(fq);
     rq_free(T);
     rq_free(SF);
     rq_free(u);

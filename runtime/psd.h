@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "la.h"
 #include "rideq.h"
 
 /* One axis of one seat (k applied): the Gaussian-process estimators of
@@ -42,5 +43,17 @@ struct rq_study;
 rq_status rq_psd_run(const struct rq_study *st, const rq_run_options *o, struct rq_results *r, char *err,
                      size_t errlen);
 void rq_psd_result_free(rq_psd_result *r);
+
+/* The coupled transfer from unit forces at the nin plant inputs in[] to
+ * every seat's rating-point acceleration (x, y, z; m/s^2 per N) at nh
+ * frequencies f_hz, for every configuration at occupancy occ:
+ * T[(((k * nconf + c) * nseats + s) * 3 + axis) * nin + j].  The interface
+ * solve of runtime/couple.c with the nin loads as right-hand sides of one
+ * factorisation (o->monolithic: the monolithic check, one solve per load).
+ * poles_re (may be NULL; *poles_re NULL on entry) gets the plant's poles.
+ * RQ_ERR_NUMERIC with a message in err. */
+rq_status rq_coupled_transfer(const struct rq_study *st, const unsigned char *occ, size_t nin, const size_t *in,
+                              size_t nh, const double *f_hz, const rq_run_options *o, rq_cplx *T, size_t *npoles,
+                              double **poles_re, double **poles_im, char *err, size_t errlen);
 
 #endif

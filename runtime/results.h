@@ -68,6 +68,7 @@ struct rq_results {
     const double *override_value;
     size_t nfailed;       /* configurations with a failure (partial results) */
     struct rq_psd_result *psd; /* random loads (runtime/psd.h), or NULL */
+    struct rq_th_result *th;   /* load time histories (runtime/timesim.h), or NULL */
 };
 
 /* Rate accelerations acc (3*nh) of one seat; hl (may be NULL) gets the

@@ -10,6 +10,7 @@
 #include "la_hess.h"
 #include "mem.h"
 #include "psd.h"
+#include "timesim.h"
 #include "results.h"
 
 rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r, rq_seat_health *hl)
@@ -121,6 +122,11 @@ void rq_rt_study_free(rq_rt_study *st)
     }
     rq_free(st->conf);
     rq_free(st->eval_occ);
+    if (st->th) {
+        rq_free(st->th->in);
+        rq_free(st->th->F);
+        rq_free(st->th);
+    }
     if (st->psd) {
         rq_free(st->psd->in);
         rq_free(st->psd->f);
@@ -171,6 +177,7 @@ void rq_results_free(rq_results *r)
     }
     rq_free(r->conf);
     rq_psd_result_free(r->psd);
+    rq_th_result_free(r->th);
     rq_free(r->poles);
     rq_free(r->occ);
     rq_free(r->pi);
@@ -245,8 +252,9 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
     if (!r->occ || !r->conf || !r->pi) goto fail;
     const unsigned char *want = o->occupied ? o->occupied : st->eval_occ;
     for (size_t s = 0; s < st->nseats; s++) r->occ[s] = st->seat[s].crew || !want || want[s];
-    if (st->psd) {
-        /* random loads (runtime/psd.c): the same coupled solve over a frequency grid */
+    if (st->psd || st->th) {
+        /* random loads (runtime/psd.c) and load time histories
+         * (runtime/timesim.c): the same coupled solve over frequencies */
         for (size_t c = 0; c < st->nconf; c++) {
             rq_conf_result *cr = &r->conf[c];
             cr->name = st->conf[c].name;
@@ -257,7 +265,8 @@ rq_status rq_study_run(const rq_study *st, const rq_run_options *o, rq_results *
             if (st->rating.purpose == RQ_PURPOSE_HEALTH && !(cr->health = rq_calloc(st->nseats + 1, sizeof *cr->health)))
                 goto nomem;
         }
-        if ((rc = rq_psd_run(st, o, r, err, errlen)) != RQ_OK) goto fail;
+        if ((rc = st->psd ? rq_psd_run(st, o, r, err, errlen) : rq_timesim_run(st, o, r, err, errlen)) != RQ_OK)
+            goto fail;
         if ((rc = plant_poles(st, NULL, r)) != RQ_OK) goto fail;
         goto relative;
     }

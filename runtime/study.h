@@ -105,6 +105,20 @@ typedef struct rq_rt_psd {
     double rtol;       /* relative accuracy of the integrals (1e-6 unless set) */
 } rq_rt_psd;
 
+/* Load time histories (`time_history:` of a loads file, issue 17;
+ * compiler/loadsc.c, runtime/timesim.c): nt samples at fs of the forces at
+ * nin plant inputs, F[t + j * nt] (N or N m). */
+typedef struct rq_rt_th {
+    size_t nin;
+    size_t *in;        /* plant input index of each force */
+    size_t nt;
+    double fs;         /* Hz */
+    double *F;         /* nt x nin, column-major */
+    int periodic;      /* the record is one period of a periodic load (else a transient) */
+    double pad_s;      /* transient: zeros appended so the response decays */
+    double settle_s;   /* output ignored at the start */
+} rq_rt_th;
+
 typedef struct rq_rt_config {
     char *name;
     size_t ndev;
@@ -140,6 +154,7 @@ struct rq_study {
     rq_rt_station *station;
     rq_rt_criteria *crit;      /* criteria: of the study, or NULL */
     rq_rt_psd *psd;            /* psd: of the loads (random loads; nh is 0), or NULL */
+    rq_rt_th *th;              /* time_history: of the loads (nh is 0), or NULL */
 };
 typedef struct rq_study rq_rt_study;
 
