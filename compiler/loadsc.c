@@ -270,6 +270,7 @@ int rq_loads_psd(rq_session *s, rq_rt_study *st, const rq_doc *ld, const rq_node
  *     periodic: true              # the record is one period (steady state); default false: a transient
  *     pad: 30                     # transient: seconds of zeros appended so the response decays (default 30)
  *     settle: 0                   # seconds of output ignored at the start (default 0)
+ *     histories: true             # also write DIR/histories.csv, the weighted histories
  */
 
 #define TH_FS_MIN 160.0 /* twice the top of the ISO 2631-1 band (80 Hz): the weighting needs it */
@@ -301,6 +302,8 @@ int rq_loads_time_history(rq_session *s, rq_rt_study *st, const rq_doc *ld, cons
     rq_rt_th *p = st->th = rq_calloc(1, sizeof *p);
     if (!p) return nomem(s);
     p->periodic = pe && pe->boolean;
+    const rq_node *hi = rq_map_get(th, "histories");
+    p->histories = hi && hi->boolean;
     if (th_seconds(s, ld, th, "pad", 30.0, &p->pad_s) != 0 || th_seconds(s, ld, th, "settle", 0.0, &p->settle_s) != 0)
         return -1;
     if ((fsn != NULL) == (tn != NULL)) {

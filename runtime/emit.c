@@ -16,6 +16,7 @@
 #include "atomic.h"
 #include "emit_band.h"
 #include "emit_psd.h"
+#include "timesim.h"
 #include "emit_harmonics.h"
 #include "enumerate.h"
 #include "frf.h"
@@ -385,6 +386,15 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
         if (!h) goto io;
         if (write_overall_csv(r, h) != 0) goto nonfinite;
         if (rq_atomic_commit(&c) != 0) goto io;
+    }
+    if (r->th && r->th->hist) { /* load time histories (issue 17): the weighted histories */
+        rq_atomic hh;
+        memset(&hh, 0, sizeof hh);
+        snprintf(path, n, "%s/histories.csv", dir);
+        FILE *h = rq_atomic_open(&hh, path);
+        if (!h) goto io;
+        rq_write_histories_csv(r->th, r->st, h);
+        if (rq_atomic_commit(&hh) != 0) goto io;
     }
     if (r->st->band.n) {
         snprintf(path, n, "%s/band.csv", dir);

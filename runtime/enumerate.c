@@ -196,6 +196,11 @@ rq_status rq_overall_run(const rq_study *st, const rq_overall_options *o_in, rq_
     const rq_overall_options *o = o_in;
     *out = NULL;
     if (errlen) err[0] = '\0';
+    if (st->psd || st->th) { /* issue 17: the enumeration rates harmonics only */
+        snprintf(err, errlen, "the overall rating needs harmonic loads; these loads are %s",
+                 st->psd ? "a spectrum" : "a time history");
+        return RQ_ERR_INPUT;
+    }
     if (o->conf >= 0 && (size_t)o->conf >= st->nconf) {
         snprintf(err, errlen, "the study has no configuration %ld", o->conf);
         return RQ_ERR_INPUT;

@@ -117,6 +117,7 @@ typedef struct rq_rt_th {
     int periodic;      /* the record is one period of a periodic load (else a transient) */
     double pad_s;      /* transient: zeros appended so the response decays */
     double settle_s;   /* output ignored at the start */
+    int histories;     /* write the weighted histories (histories.csv) */
 } rq_rt_th;
 
 typedef struct rq_rt_config {

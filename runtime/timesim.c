@@ -163,9 +163,28 @@ static void metrics(const double *v, size_t n, size_t n0, size_t L, int periodic
     m->vdv_ratio = m->a_w > 0 ? m->vdv / (m->a_w * pow(T, 0.25)) : 0;
 }
 
+void rq_write_histories_csv(const rq_th_result *h, const rq_rt_study *st, FILE *f)
+{
+    fputs("time_s", f);
+    for (size_t c = 0; c < st->nconf; c++)
+        for (size_t s = 0; s < st->nseats; s++)
+            for (int a = 0; a < 3; a++)
+                if (h->rated[a]) fprintf(f, ",%s.%s.%c", st->conf[c].name, st->seat[s].name, 'x' + a);
+    fputc('\n', f);
+    for (size_t t = 0; t < h->nrated; t++) {
+        fprintf(f, "%.17g", (double)(h->n0 + t) / h->fs);
+        for (size_t c = 0; c < st->nconf; c++)
+            for (size_t s = 0; s < st->nseats; s++)
+                for (int a = 0; a < 3; a++)
+                    if (h->rated[a]) fprintf(f, ",%.17g", h->hist[((c * st->nseats + s) * 3 + (size_t)a) * h->nrated + t]);
+        fputc('\n', f);
+    }
+}
+
 void rq_th_result_free(rq_th_result *r)
 {
     if (!r) return;
+    rq_free(r->hist);
     rq_free(r->ax);
     rq_free(r);
 }
@@ -243,6 +262,10 @@ rq_status rq_timesim_run(const rq_rt_study *st, const rq_run_options *o, rq_resu
     /* the record's own span after settling; a transient's pad only keeps
      * the response to its end from wrapping round */
     R->rated_s = (double)(nt - n0) / fs;
+    R->n0 = n0;
+    R->nrated = nt - n0;
+    for (int a = 0; a < 3; a++) R->rated[a] = rated[a];
+    if (th->histories && !(R->hist = rq_malloc_array(nc * ns * 3 * R->nrated + 1, sizeof *R->hist))) goto done;
     size_t L = (size_t)llround(1.0 * fs); /* tau = 1 s */
     if (L < 1) L = 1;
     double Te = st->rating.exposure_s, Tm = R->rated_s;
@@ -267,6 +290,8 @@ rq_status rq_timesim_run(const rq_rt_study *st, const rq_run_options *o, rq_resu
                 }
                 blue_run(&B, x, 1);
                 for (size_t k = 0; k < N; k++) va[k] = creal(x[k]) / (double)N;
+                if (R->hist)
+                    memcpy(R->hist + ((c * ns + s) * 3 + (size_t)a) * R->nrated, va + n0, R->nrated * sizeof *va);
             }
             rq_seat_result *sr = &cr->seat[s];
             rq_th_axis *ax = R->ax + (c * ns + s) * 3;

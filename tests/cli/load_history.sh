@@ -5,6 +5,7 @@
 # history at 990 Hz reproduce the harmonic study's seat ratings:
 #  - periodic (the record one period): a_w per axis and seat and VDV (the
 #    vector magnitude over the exposure) to 1e-3 (the steady state is exact);
+#    histories.csv holds the weighted histories they come from (a_w to 1e-12);
 #  - transient (16 s, zero-padded by 4 s, 4 s of settling; baseline only): a_w and VDV
 #    of the rated span to 1e-3 of the periodic-signal values.
 # Bad records are positioned errors (exit 2).
@@ -54,6 +55,7 @@ time_history:
   time: 1
   forces: {hub.x: 2, hub.y: 3, hub.z: 4}
   periodic: true
+  histories: true
 YAML
 cat > "$H/loads-t.yaml" <<'YAML'
 rideq: 1
@@ -99,6 +101,18 @@ def worst(a, b, confs):
 ea, ev = worst(p, h, h["configurations"])
 print(f"periodic: largest relative difference a_w {ea:.2e}, VDV {ev:.2e} ({p['time_history']['frequencies']} frequencies)")
 assert ea < 1e-3 and ev < 1e-3
+# histories.csv: the weighted histories the metrics were computed from
+import csv, math
+rows = list(csv.reader(open(f"{t}/p/histories.csv")))
+head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
+assert head[0] == "time_s" and len(data) == p["time_history"]["samples"], (head[:3], len(data))
+assert abs(data[1][0] - 1 / 990) < 1e-15
+for col in ("baseline.CBN2L.z", "msa+mva.CKPT1.x"):
+    j = head.index(col)
+    c, s, ax = col.split(".")
+    aw = math.sqrt(sum(r[j] ** 2 for r in data) / len(data))
+    want = p["configurations"][c]["seats"][s]["a_w"][ax]
+    assert abs(aw / want - 1) < 1e-12, (col, aw, want)
 ea, ev = worst(tr, h, ["baseline"])
 print(f"transient: largest relative difference a_w {ea:.2e}, VDV {ev:.2e} ({tr['time_history']['frequencies']} frequencies)")
 assert ea < 1e-3 and ev < 1e-3
