@@ -143,7 +143,7 @@ class IsoRateRequest(Structure):
                 ("override_weighting", c_int * MAX_CHANNELS), ("posture", c_int), ("location", c_int),
                 ("purpose", c_int), ("exposure_s", c_double), ("health", IsoHealthZone), ("rater", IsoRaterOpts),
                 ("allow_low_rate", c_int), ("ignore_time", c_int), ("progress", c_void_p),
-                ("progress_ctx", c_void_p)]
+                ("progress_ctx", c_void_p), ("filter", c_void_p), ("filter_ctx", c_void_p)]
 
 
 class IsoChannelReport(Structure):

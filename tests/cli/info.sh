@@ -101,10 +101,10 @@ for p in sorted(glob.glob(os.path.join(d, "*.json"))):
             if "at" in y and s["at"] != [float(v) for v in y["at"]]:
                 fail(f"{p}: seat {s['name']} at")
     elif k == "loads":
-        names = [h.get("name") for h in src["harmonics"]]
+        names = [h.get("name") for h in src.get("harmonics", [])]  # a spectrum or a time history: none
         if [h["name"] for h in doc["harmonics"]] != names:
             fail(f"{p}: harmonics")
-        for h, y in zip(doc["harmonics"], src["harmonics"]):
+        for h, y in zip(doc["harmonics"], src.get("harmonics", [])):
             if h["forces"] != list(y["forces"].keys()):
                 fail(f"{p}: forces of {h['name']}")
     elif k == "study":
