@@ -45,7 +45,26 @@ static void suggest_channel(rq_session *s, rq_diag *d, const rq_plant *pl, const
 static int load_loads(rq_session *s, rq_rt_study *st, const rq_doc *ld)
 {
     const rq_node *hs = rq_map_get(ld->root, "harmonics");
+    const rq_node *psd = rq_map_get(ld->root, "psd");
     int bad = 0;
+    /* random loads (issue 17, compiler/loadsc.c): a spectrum instead of harmonics */
+    const rq_node *th = rq_map_get(ld->root, "time_history");
+    if (th && (hs || psd)) {
+        rq_diag_note(s, rq_error(s, th->span, "loads-kind", "the loads give '%s' and 'time_history:'", hs ? "harmonics:" : "psd:"),
+                     "a loads file gives one kind of excitation; rate them in two studies");
+        return -1;
+    }
+    if (th) return rq_loads_time_history(s, st, ld, th);
+    if (psd && hs) {
+        rq_diag_note(s, rq_error(s, psd->span, "loads-kind", "the loads give both 'harmonics:' and 'psd:'"),
+                     "a loads file is either harmonic or random; rate them in two studies");
+        return -1;
+    }
+    if (psd) return rq_loads_psd(s, st, ld, psd);
+    if (!hs) {
+        rq_error(s, ld->root->span, "loads-kind", "the loads give none of 'harmonics:', 'psd:' and 'time_history:'");
+        return -1;
+    }
     st->h = rq_calloc(hs->n, sizeof *st->h);
     if (!st->h) return nomem(s);
     st->nh = hs->n;
@@ -335,6 +354,10 @@ static int load_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm)
     return bad ? -1 : 0;
 }
 
+/* The seats of seat map sm into st (floor records, compiler/floorc.c: no
+ * plant, so nothing is attached). */
+int rq_study_seats(rq_session *s, rq_rt_study *st, const rq_doc *sm) { return load_seats(s, st, sm); }
+
 /* ---- stations --------------------------------------------------------------- */
 
 /* `stations:` of the study (issue 16): named plant outputs rated without an
@@ -564,6 +587,11 @@ static int load_band(rq_session *s, rq_rt_study *st, const rq_doc *ld)
 {
     const rq_node *rs = rq_map_get(ld->root, "rotor_speed");
     if (!rs) return 0;
+    if (st->psd || st->th) {
+        rq_error(s, rs->span, "rotor-speed", "a rotor-speed band needs harmonics; these loads are %s",
+                 st->psd ? "a spectrum" : "a time history");
+        return -1;
+    }
     const rq_node *pn = rq_map_get(rs, "param"), *bn = rq_map_get(rs, "band"), *sp = rq_map_get(rs, "speeds");
     rq_rt_band *b = &st->band;
     if (rq_scope_get(s, ld->scope, pn->text, &b->nominal) != 0) {
@@ -666,6 +694,42 @@ static int load_band(rq_session *s, rq_rt_study *st, const rq_doc *ld)
     return bad ? -1 : 0;
 }
 
+/* Random and time-history loads (issue 17) rate the seat surfaces of
+ * passive configurations: refuse what they do not evaluate (active
+ * devices, contact points, stations, criteria) rather than leave it out of
+ * the results without a word.  0, or -1 with errors on s. */
+static int excitation_guard(rq_session *s, const rq_rt_study *st, const rq_doc *sd, const rq_doc *sm)
+{
+    if (!st->psd && !st->th) return 0;
+    const char *what = st->psd ? "a spectrum (psd:)" : "a time history (time_history:)";
+    int bad = 0;
+    const rq_node *confs = rq_map_get(sd->root, "configurations");
+    for (size_t c = 0; c < st->nconf; c++)
+        if (st->conf[c].nact) {
+            const rq_node *at = confs && confs->type == RQ_MAP && c < confs->n ? confs->pairs[c].key : sd->root;
+            rq_error(s, at->span, "loads-kind",
+                     "configuration '%s' has an active device; with loads given as %s only passive devices are rated",
+                     st->conf[c].name, what);
+            bad = -1;
+        }
+    const rq_node *n;
+    if (st->ncontacts) {
+        n = rq_map_get(sm->root, "contacts");
+        rq_error(s, (n ? n : sm->root)->span, "loads-kind",
+                 "contact points are rated for harmonic loads only; these loads are %s", what);
+        bad = -1;
+    }
+    if (st->nstations && (n = rq_map_get(sd->root, "stations"))) {
+        rq_error(s, n->span, "loads-kind", "stations are rated for harmonic loads only; these loads are %s", what);
+        bad = -1;
+    }
+    if (st->crit && (n = rq_map_get(sd->root, "criteria"))) {
+        rq_error(s, n->span, "loads-kind", "criteria apply to harmonic loads only; these loads are %s", what);
+        bad = -1;
+    }
+    return bad;
+}
+
 rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
 {
     *out = NULL;
@@ -748,6 +812,7 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
         }
     }
     if (rq_contacts_load(s, st, sm, sd) != 0) goto fail;
+    if (excitation_guard(s, st, sd, sm) != 0) goto fail;
     rq_scope_warn_unused(s, sd->scope);
     rq_scope_warn_unused(s, ld->scope);
     rq_scope_warn_unused(s, sm->scope);

@@ -17,6 +17,8 @@
 #include "emit_active.h"
 #include "emit_band.h"
 #include "emit_contact.h"
+#include "emit_psd.h"
+#include "timesim.h"
 #include "emit_harmonics.h"
 #include "enumerate.h"
 #include "frf.h"
@@ -242,6 +244,7 @@ static int write_json(const rq_results *r, FILE *out)
     rq_jsonw_arr_end(&w);
     rq_jsonw_obj_end(&w);
     emit_truncation_json(&w, st);
+    rq_emit_psd_json(&w, r);
     rq_jsonw_key(&w, "seats");
     rq_jsonw_arr_begin(&w, 0);
     for (size_t s = 0; s < st->nseats; s++) {
@@ -281,6 +284,7 @@ static int write_json(const rq_results *r, FILE *out)
         }
         rq_jsonw_obj_end(&w);
         rq_emit_conf_stations_json(&w, r, c);
+        rq_emit_conf_psd_json(&w, r, c);
         rq_jsonw_obj_end(&w);
     }
     rq_jsonw_obj_end(&w);
@@ -437,6 +441,15 @@ rq_status rq_results_write(const rq_results *r, const char *dir)
         if (write_overall_csv(r, h) != 0) goto nonfinite;
         if (rq_atomic_commit(&c) != 0) goto io;
     }
+    if (r->th && r->th->hist) { /* load time histories (issue 17): the weighted histories */
+        rq_atomic hh;
+        memset(&hh, 0, sizeof hh);
+        snprintf(path, n, "%s/histories.csv", dir);
+        FILE *h = rq_atomic_open(&hh, path);
+        if (!h) goto io;
+        rq_write_histories_csv(r->th, r->st, h);
+        if (rq_atomic_commit(&hh) != 0) goto io;
+    }
     if (r->st->band.n) {
         snprintf(path, n, "%s/band.csv", dir);
         FILE *h = rq_atomic_open(&d, path);
@@ -546,6 +559,7 @@ void rq_results_print_table(const rq_results *r, FILE *out)
             st->plant->form == RQ_PLANT_SS ? "states" : st->plant->form == RQ_PLANT_MCK ? "DOFs" : "modes", r->nunstable,
             r->nmarginal);
     rq_print_model(r, out);
+    rq_print_psd(r, out);
     for (size_t k = 0; k < r->npoles; k++) {
         const rq_frf_pole_note *pn = &r->poles[k];
         if (pn->flags & RQ_POLE_NEAR)

@@ -119,6 +119,35 @@ typedef struct rq_rt_criteria {
 /* "crew", "passenger", "station" (runtime/criteria.c). */
 const char *rq_criteria_class_name(int c);
 
+/* Random loads (`psd:` of a loads file, issue 17; compiler/loadsc.c,
+ * runtime/psd.c): the one-sided cross-spectral density matrix of the forces
+ * at nin plant inputs, S(f) (N^2/Hz, Hermitian positive semidefinite),
+ * tabulated at nf increasing frequencies and linear in f between them; zero
+ * outside [f[0], f[nf-1]]. */
+typedef struct rq_rt_psd {
+    size_t nin;
+    size_t *in;        /* plant input index of each force */
+    size_t nf;
+    double *f;         /* Hz, strictly increasing, > 0 */
+    rq_cplx *S;        /* S[k * nin * nin + i + j * nin] at f[k] */
+    double rtol;       /* relative accuracy of the integrals (1e-6 unless set) */
+} rq_rt_psd;
+
+/* Load time histories (`time_history:` of a loads file, issue 17;
+ * compiler/loadsc.c, runtime/timesim.c): nt samples at fs of the forces at
+ * nin plant inputs, F[t + j * nt] (N or N m). */
+typedef struct rq_rt_th {
+    size_t nin;
+    size_t *in;        /* plant input index of each force */
+    size_t nt;
+    double fs;         /* Hz */
+    double *F;         /* nt x nin, column-major */
+    int periodic;      /* the record is one period of a periodic load (else a transient) */
+    double pad_s;      /* transient: zeros appended so the response decays */
+    double settle_s;   /* output ignored at the start */
+    int histories;     /* write the weighted histories (histories.csv) */
+} rq_rt_th;
+
 typedef struct rq_rt_config {
     char *name;
     size_t ndev;
@@ -166,6 +195,8 @@ struct rq_study {
     rq_rt_contact *contact;
     size_t nsta_hidden;        /* stations after the named ones: the contact points' plant outputs */
     int pi_point;              /* rating: {pi: ...}: RQ_PI_SEAT (paper Eq. 16), RQ_PI_TOTAL or RQ_PI_BACKREST + point */
+    rq_rt_psd *psd;            /* psd: of the loads (random loads; nh is 0), or NULL */
+    rq_rt_th *th;              /* time_history: of the loads (nh is 0), or NULL */
 };
 typedef struct rq_study rq_rt_study;
 
