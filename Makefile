@@ -45,7 +45,9 @@ BATCH_CFLAGS    = $(BASE_CFLAGS) $(LIB_FLAGS) -I. -Ibatch -Icompiler -Iruntime
 # The command: rideq.h and nothing else (a copy in a directory of its own).
 CLI_CFLAGS      = $(BASE_CFLAGS) -I$(BUILD)/include
 ALL_LDFLAGS = $(SANFLAGS) -pthread $(LDFLAGS)
-LIBS        = $(PKG_LIBS) -lm
+# SuiteSparse (UMFPACK, runtime/sparse.c) has no pkg-config file in Debian
+SPARSE_LIBS := -lumfpack -lamd -lsuitesparseconfig
+LIBS        = $(PKG_LIBS) $(SPARSE_LIBS) -lm
 
 # Sources ----------------------------------------------------------------
 LIB_SRC   := $(sort $(wildcard runtime/*.c compiler/*.c batch/*.c))
@@ -175,7 +177,7 @@ DOC_PAPER_IMGS := $(sort $(wildcard docs/img/paper/*.svg docs/img/paper/*.png))
 FORCE:
 $(BUILD)/rideq.pc: FORCE
 	@mkdir -p $(@D)
-	@printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: rideq\nDescription: helicopter ride-quality compiler and runtime\nVersion: %s\nRequires.private: %s\nLibs: -L$${libdir} -lrideq\nLibs.private: -lm -pthread\nCflags: -I$${includedir}\n' \
+	@printf 'prefix=%s\nlibdir=%s\nincludedir=%s\n\nName: rideq\nDescription: helicopter ride-quality compiler and runtime\nVersion: %s\nRequires.private: %s\nLibs: -L$${libdir} -lrideq\nLibs.private: $(SPARSE_LIBS) -lm -pthread\nCflags: -I$${includedir}\n' \
 	  '$(PREFIX)' '$(LIBDIR)' '$(INCDIR)' '$(VERSION)' '$(PKGS)' > $@.tmp
 	@if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; echo "wrote $@ for prefix $(PREFIX)"; fi
 

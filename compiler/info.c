@@ -153,7 +153,7 @@ static int describe_plant(ictx *c, inode *root, const rq_doc *doc)
 {
     rq_plant *p = NULL;
     if (rq_plant_from_doc(c->s, doc, &p) != RQ_OK) return -1;
-    static const char *const forms[] = {"statespace", "structural", "modal"};
+    static const char *const forms[] = {"statespace", "structural", "modal", "sparse"};
     const rq_node *src = rq_map_get(doc->root, "source");
     add_str(c, root, "source", src && src->type == RQ_MAP && src->n ? src->pairs[0].key->text : NULL);
     add_str(c, root, "form", forms[p->form]);

@@ -28,6 +28,7 @@
 #include "net.h"
 #include "plant.h"
 #include "plant_param.h"
+#include "plant_sparse.h"
 #include "studyc.h"
 
 /* A matrix field: file name (by extension) or inline rows. */
@@ -719,6 +720,7 @@ rq_status rq_plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out)
     if (rq_map_get(src, "network")) rc = source_network(s, doc, src, p);
     else if (rq_map_get(src, "statespace")) rc = source_statespace(s, doc, rq_map_get(src, "statespace"), p);
     else if (rq_map_get(src, "parametric")) rc = rq_plant_source_parametric(s, doc, rq_map_get(src, "parametric"), p);
+    else if (rq_map_get(src, "sparse")) rc = rq_plant_source_sparse(s, doc, rq_map_get(src, "sparse"), p);
     else rc = source_modal(s, doc, rq_map_get(src, "modal"), p);
     const rq_node *damp = rq_map_get(doc->root, "damping");
     if (rc == 0 && damp) {
@@ -727,6 +729,10 @@ rq_status rq_plant_from_doc(rq_session *s, const rq_doc *doc, rq_plant **out)
         if (mz && rq_eval(s, doc->scope, mz, &zeta) == 0) {
             if (!(zeta >= 0 && zeta < 1)) {
                 rq_error(s, mz->span, "range", "modal damping ratio must be in [0, 1), got %.17g", zeta);
+                rc = -1;
+            } else if (p->form == RQ_PLANT_SPARSE) {
+                rq_diag *d = rq_error(s, damp->span, "modal-damping", "modal damping of a sparse plant is not supported");
+                rq_diag_note(s, d, "give its damping as 'C:' (viscous) or 'loss_factor:' (structural) in 'sparse:'");
                 rc = -1;
             } else if (p->form == RQ_PLANT_SS) {
                 rq_error(s, damp->span, "modal-damping", "superimposed modal damping applies to network and modal plants");

@@ -465,6 +465,11 @@ rq_status rq_eval_monolithic(const rq_rt_study *st, size_t conf, const unsigned 
     rq_zlu lu = {0};
     out->rcond_min = 1;
     out->rcond_h = 0;
+    if (st->plant->form == RQ_PLANT_SPARSE) { /* its dense E would be n x n for 10^5 DOFs */
+        snprintf(err, errlen, "the monolithic check needs a dense plant; '%s' is sparse (%zu DOFs): use the interface method",
+                 st->plant->name, st->plant->n);
+        return RQ_ERR_INPUT;
+    }
     rq_status rc = mono_init(&m, st, conf, occ);
     for (size_t h = 0; rc == RQ_OK && h < st->nh; h++) {
         double omega = 2 * M_PI * st->h[h].f_hz;

@@ -487,7 +487,7 @@ void rq_results_print_table(const rq_results *r, FILE *out)
             st->rating.exposure_s / 3600, r->monolithic ? "monolithic" : "interface");
     fprintf(out, "plant %s: %zu %s; %zu unstable and %zu marginally stable poles (rigid body, flight mechanics)\n",
             st->plant->name, st->plant->n,
-            st->plant->form == RQ_PLANT_SS ? "states" : st->plant->form == RQ_PLANT_MCK ? "DOFs" : "modes", r->nunstable,
+            st->plant->form == RQ_PLANT_SS ? "states" : st->plant->form == RQ_PLANT_MODAL ? "modes" : "DOFs", r->nunstable,
             r->nmarginal);
     rq_print_model(r, out);
     for (size_t k = 0; k < r->npoles; k++) {

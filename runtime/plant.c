@@ -12,6 +12,7 @@
 #include "frf.h"
 #include "la_hess.h"
 #include "mem.h"
+#include "sparse.h"
 
 static void free_names(char **v, size_t n)
 {
@@ -39,6 +40,7 @@ void rq_plant_free(rq_plant *p)
     rq_free(p->out_order);
     free_names(p->node_name, p->nnodes);
     rq_free(p->node_xyz);
+    rq_sparse_free(p->sp);
     rq_free(p);
 }
 
@@ -85,6 +87,8 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
     size_t n = p->n;
     double *Bs = NULL, *Cs = NULL, *Ds = NULL;
     if (nrows == 0 || ncols == 0 || nw == 0) return RQ_OK;
+    if (p->form == RQ_PLANT_SPARSE) /* a sparse LU per frequency: no plan to keep */
+        return rq_sparse_receptance(p->sp, nrows, rows, ncols, cols, nw, omega, G, ld, rcond_min, bad);
     if (p->form == RQ_PLANT_SS) {
         Bs = rq_malloc(n * ncols * sizeof *Bs);
         Cs = rq_malloc(nrows * n * sizeof *Cs);
@@ -220,6 +224,10 @@ size_t rq_plant_poles(const rq_plant *p, rq_cplx *poles, size_t max, rq_status *
     double *re = NULL, *im = NULL;
     rq_frf_plan *plan = NULL;
     size_t n = p->n;
+    if (p->form == RQ_PLANT_SPARSE) { /* poles of 10^5 DOFs are not computed: none listed */
+        *st = RQ_OK;
+        return 0;
+    }
     double *Bs = rq_calloc(n + 1, sizeof *Bs), *Cs = rq_calloc(n + 1, sizeof *Cs), D = 0;
     *st = RQ_ERR_NOMEM;
     if (!Bs || !Cs) goto done;
@@ -247,6 +255,10 @@ done:
 rq_status rq_plant_state_space(const rq_plant *p, size_t nin, const size_t *in, size_t nout, const size_t *out,
                                size_t *nx, double **Ap, double **Bp, double **Cp, double **Dp)
 {
+    if (p->form == RQ_PLANT_SPARSE) { /* no dense state space of a sparse plant */
+        *Ap = *Bp = *Cp = *Dp = NULL;
+        return RQ_ERR_INPUT;
+    }
     size_t n = p->n, N = p->form == RQ_PLANT_SS ? n : 2 * n;
     double *A = rq_calloc(N * N + 1, sizeof *A), *B = rq_calloc(N * nin + 1, sizeof *B);
     double *C = rq_calloc(nout * N + 1, sizeof *C), *D = rq_calloc(nout * nin + 1, sizeof *D);

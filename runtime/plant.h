@@ -28,7 +28,10 @@
 #include "la.h"
 #include "rideq.h"
 
-typedef enum { RQ_PLANT_SS, RQ_PLANT_MCK, RQ_PLANT_MODAL } rq_plant_form;
+/* RQ_PLANT_SPARSE: the MCK form with sparse M, C, K (runtime/sparse.h),
+ * n DOFs, the channels sparse columns of V; only its receptance is
+ * available (no dense E, state space or poles). */
+typedef enum { RQ_PLANT_SS, RQ_PLANT_MCK, RQ_PLANT_MODAL, RQ_PLANT_SPARSE } rq_plant_form;
 
 typedef struct rq_plant {
     char *name;
@@ -58,6 +61,9 @@ typedef struct rq_plant {
     size_t nnodes;
     char **node_name;
     double *node_xyz;        /* 3 × nnodes */
+    /* sparse: M, C, K, the loss factor, the channel columns and the
+     * symbolic factorisation (runtime/sparse.h), owned */
+    struct rq_sparse *sp;
 } rq_plant;
 
 void rq_plant_free(rq_plant *p);
@@ -99,13 +105,14 @@ void rq_plant_dynamic(const rq_plant *p, double omega, size_t nrows, const size_
  * outputs, which needs an invertible mass matrix (RQ_ERR_NUMERIC when a DOF
  * is massless); a modal plant's residual flexibility is the feedthrough D
  * of its displacement outputs; a state-space plant keeps its outputs'
- * quantities. */
+ * quantities.  A sparse plant has none: RQ_ERR_INPUT. */
 rq_status rq_plant_state_space(const rq_plant *p, size_t nin, const size_t *in, size_t nout, const size_t *out,
                                size_t *nx, double **A, double **B, double **C, double **D);
 
 /* Poles of the plant (eigenvalues of A, or of the MCK pencil through its
  * first-order form when M is invertible); writes up to max and returns the
- * count (0 with RQ_ERR_NUMERIC in *st when they cannot be computed). */
+ * count (0 with RQ_ERR_NUMERIC in *st when they cannot be computed; 0 with
+ * RQ_OK for a sparse plant, whose poles are not computed). */
 size_t rq_plant_poles(const rq_plant *p, rq_cplx *poles, size_t max, rq_status *st);
 
 #endif

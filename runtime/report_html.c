@@ -43,7 +43,7 @@ static const char *const sec_title[SEC_COUNT] = {"Per-seat comparison", "Per-har
 
 static const char *form_name(const rq_plant *pl)
 {
-    return pl->form == RQ_PLANT_SS ? "state space" : pl->form == RQ_PLANT_MCK ? "structural (M, C, K)" : "modal";
+    return pl->form == RQ_PLANT_SS ? "state space" : pl->form == RQ_PLANT_MCK ? "structural (M, C, K)" : pl->form == RQ_PLANT_SPARSE ? "sparse structural (M, C, K)" : "modal";
 }
 
 static void html_summary(rq_svg *w, const rep *R)
@@ -297,7 +297,7 @@ static void html_model_table(rq_svg *w, const rep *R)
     rq_page_open(w, "tr", NULL);
     rq_page_text(w, "th", NULL, "plant");
     h_fmt(w, "td", NULL, "%s: %s, %zu %s, %zu inputs, %zu outputs", pl->name, form_name(pl), pl->n,
-          pl->form == RQ_PLANT_SS ? "states" : pl->form == RQ_PLANT_MCK ? "DOFs" : "modes", pl->m, pl->p);
+          pl->form == RQ_PLANT_SS ? "states" : pl->form == RQ_PLANT_MODAL ? "modes" : "DOFs", pl->m, pl->p);
     rq_svg_close(w);
     rq_page_open(w, "tr", NULL);
     rq_page_text(w, "th", NULL, "harmonics");

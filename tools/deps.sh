@@ -9,7 +9,7 @@
 #   slurm: Slurm and munge for tests/cli/slurm.sh (optional: it skips without them)
 set -e
 what=${1:-build}
-build_pkgs="pkg-config libyaml-dev libopenblas-dev liblapacke-dev libmatio-dev libnlopt-dev"
+build_pkgs="pkg-config libyaml-dev libopenblas-dev liblapacke-dev libmatio-dev libnlopt-dev libsuitesparse-dev"
 test_pkgs="libcmocka-dev python3 python3-jsonschema python3-yaml parallel libxml2-utils chromium fonts-dejavu-core"
 # the Python package and its tests (tests/cli/python*.sh, docs/python.md):
 # NumPy at run time; SciPy, matplotlib, pip, setuptools and Octave for the

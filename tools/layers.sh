@@ -72,6 +72,7 @@ awk -v hdrs="$tmp/headers" -v src="$src" '
       if (name == "yaml.h" && rel != "compiler/load.c") print rel ":" FNR ": only compiler/load.c includes <yaml.h>"
       if (name ~ /^(lapacke|cblas|openblas)/ && rel !~ /^runtime\/la/) print rel ":" FNR ": only runtime/la*.c include <" name ">"
       if (name == "nlopt.h" && rel != "batch/optimize.c") print rel ":" FNR ": only batch/optimize.c includes <nlopt.h>"
+      if (name ~ /^suitesparse\// && rel != "runtime/sparse.c") print rel ":" FNR ": only runtime/sparse.c includes <" name ">"
     }
   }' $files > "$tmp/inc"
 if [ -s "$tmp/inc" ]; then cat "$tmp/inc"; bad=1; fi

@@ -1,0 +1,124 @@
+# Sparse structural plants (issue 22) against two independent routes on a
+# 72-DOF free-free lattice small enough for dense algebra
+# (tests/cli/data/sparse_gen.py writes M, C, K, the DOF map, the plant and
+# the references):
+#  (a) sparse M, C (viscous), K through UMFPACK equals the same model as a
+#      dense state space x = [q; q'] (Hessenberg route, runtime/frf.c) to
+#      1e-10 of each receptance column's largest entry, at five frequencies,
+#      for 19 channels (grid DOFs and a direction);
+#  (b) with a structural loss factor K (1 + j eta), which no state space
+#      holds, against NumPy's dense complex solve of Z(w) to 1e-10;
+#  (c) bad inputs: positioned errors with exit 2 (K stored `general` and not
+#      symmetric, an index out of range, a DOF map shorter than the matrices,
+#      a repeated DOF, a grid missing from the DOF map, entries above the
+#      diagonal of a symmetric file), and an undamped plant at its natural
+#      frequency: a numerical failure, exit 1;
+#  (d) `rideq info` names the form.
+set -eu
+PATH=/usr/bin:$PATH  # Debian's python3, with python3-numpy
+R=${RIDEQ:-build/rideq}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+FN=$(python3 tests/cli/data/sparse_gen.py "$T" --singular)
+FREQ=0.7,3.3,11.0,24.75,61.0
+ALL=a.x,a.y,a.z,a.rx,a.ry,a.rz,b.x,b.y,b.z,b.rx,b.ry,b.rz,c.x,c.y,c.z,c.rx,c.ry,c.rz,diag
+"$R" frf "$T/sparse.yaml" --drive $ALL --freq $FREQ --csv > "$T/sparse.csv" || fail "frf of the sparse plant"
+"$R" frf "$T/ss.yaml" --drive $ALL --freq $FREQ --csv > "$T/ss.csv" || fail "frf of the state space"
+"$R" frf "$T/sparse-eta.yaml" --drive $ALL --freq $FREQ --csv > "$T/eta.csv" || fail "frf with a loss factor"
+python3 - "$T" <<'PY' || fail "receptances differ"
+import csv, sys
+import numpy as np
+d = sys.argv[1]
+def load(p):
+    rows = list(csv.reader(open(p)))
+    head = rows[0]
+    out = {}
+    for r in rows[1:]:
+        f = float(r[0])
+        for k in range(1, len(head), 2):
+            key = head[k][:-3]  # "out/in"
+            out[(f, key)] = complex(float(r[k]), float(r[k + 1]))
+    return out
+sp, ss, eta = load(d + "/sparse.csv"), load(d + "/ss.csv"), load(d + "/eta.csv")
+assert sp.keys() == ss.keys() and len(sp) == 5 * 19 * 19, len(sp)
+ref = {}
+for r in csv.reader(open(d + "/reference.csv")):
+    ref[(float(r[0]), r[1] + "/" + r[2])] = complex(float(r[3]), float(r[4]))
+def worst(a, b):
+    w = 0.0
+    for f in sorted({k[0] for k in a}):
+        for j in sorted({k[1].split("/")[1] for k in a}):
+            keys = [k for k in a if k[0] == f and k[1].endswith("/" + j)]
+            scale = max(abs(b[k]) for k in keys)
+            w = max(w, max(abs(a[k] - b[k]) for k in keys) / scale)
+    return w
+e1, e2 = worst(sp, ss), worst(eta, ref)
+print("sparse vs state space: %.3g; loss factor vs numpy: %.3g" % (e1, e2))
+assert e1 < 1e-10, e1
+assert e2 < 1e-10, e2
+# the loss factor changes the answer (the test can fail)
+assert worst(eta, ss) > 1e-3
+PY
+# (d)
+"$R" info "$T/sparse.yaml" | grep -q "form: sparse" || fail "info form"
+"$R" info "$T/sparse.yaml" | grep -q "dofs: 72" || fail "info dofs"
+# (c) bad inputs
+expect() { # expect CODE PATTERN -- command...
+  code=$1 pat=$2; shift 3
+  set +e; "$@" > "$T/out" 2> "$T/err"; rc=$?; set -e
+  [ "$rc" = "$code" ] || { cat "$T/err"; fail "exit $rc (expected $code): $*"; }
+  grep -q -- "$pat" "$T/err" || { cat "$T/err"; fail "no '$pat' in the message"; }
+}
+mk() { mkdir -p "$T/$1"; cp "$T"/M.mtx "$T"/K.mtx "$T"/C.mtx "$T"/dofs.csv "$T"/sparse.yaml "$T/$1/"; }
+# K general and not symmetric
+mk ns
+python3 - "$T/ns/K.mtx" <<'PY'
+import sys
+p = sys.argv[1]
+L = open(p).read().splitlines()
+body = [l.split() for l in L[3:]]
+out = [L[0].replace("symmetric", "general"), L[1]]
+ent = []
+for i, j, v in body:
+    ent.append((i, j, v))
+    if i != j:
+        ent.append((j, i, v))
+# perturb the first off-diagonal upper entry
+for k, (i, j, v) in enumerate(ent):
+    if int(i) < int(j):
+        ent[k] = (i, j, repr(float(v) * 1.001)); break
+out.append("%s %s %d" % (L[2].split()[0], L[2].split()[1], len(ent)))
+out += ["%s %s %s" % e for e in ent]
+open(p, "w").write("\n".join(out) + "\n")
+PY
+expect 2 "K.mtx:[0-9]*:1: error: K is not symmetric: entry" -- "$R" check "$T/ns/sparse.yaml"
+# an index out of range
+mk oor
+sed -i '4s/^[0-9]* /73 /' "$T/oor/K.mtx"
+expect 2 "K.mtx:4:1: error: row index 73 is out of range 1..72" -- "$R" check "$T/oor/sparse.yaml"
+# entries above the diagonal of a symmetric file
+mk up
+sed -i '4s/^\([0-9]*\) \([0-9]*\) /\2 \1 /' "$T/up/K.mtx"
+awk 'NR==4 {split($0,a," "); if (a[1] < a[2]) ok=1} END {exit !ok}' "$T/up/K.mtx" &&
+  expect 2 "K.mtx:4:1: error: entry .* is above the diagonal" -- "$R" check "$T/up/sparse.yaml"
+# a DOF map shorter than the matrices
+mk short
+sed -i '$d' "$T/short/dofs.csv"
+expect 2 "dofs.csv:73:1: error: the DOF map has 71 rows, the matrices 72 DOFs" -- "$R" check "$T/short/sparse.yaml"
+# a repeated DOF
+mk dup
+sed -i '3s/.*/100,1/' "$T/dup/dofs.csv"
+expect 2 "dofs.csv:3:1: error: grid 100 component 1 appears twice" -- "$R" check "$T/dup/sparse.yaml"
+# a grid not in the DOF map
+mk grid
+sed -i 's/^  c: [0-9]*/  c: 999/' "$T/grid/sparse.yaml"
+expect 2 "sparse.yaml:[0-9]*:6: error: grid 999 ('c') is not in the DOF map" -- "$R" check "$T/grid/sparse.yaml"
+# matrices of different orders
+mk order
+sed -i '3s/^72 72/73 73/' "$T/order/K.mtx"
+expect 2 "K.mtx:3:1: error: K is 73 x 73, M is 72 x 72" -- "$R" check "$T/order/sparse.yaml"
+# singular at a natural frequency (undamped): a numerical failure
+grep -v "C: C.mtx" "$T/sparse.yaml" > "$T/undamped.yaml"
+expect 1 "is a pole of the plant" -- "$R" frf "$T/undamped.yaml" --drive a.z --freq "3,$FN"
+echo "sparse plant: ok"
