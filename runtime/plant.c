@@ -88,7 +88,7 @@ rq_status rq_plant_receptance(const rq_plant *p, size_t nrows, const size_t *row
     double *Bs = NULL, *Cs = NULL, *Ds = NULL;
     if (nrows == 0 || ncols == 0 || nw == 0) return RQ_OK;
     if (p->form == RQ_PLANT_SPARSE) /* a sparse LU per frequency: no plan to keep */
-        return rq_sparse_receptance(p->sp, nrows, rows, ncols, cols, nw, omega, G, ld, rcond_min, bad);
+        return rq_sparse_receptance(p->sp, nrows, rows, ncols, cols, nw, omega, G, ld, nthreads, rcond_min, bad);
     if (p->form == RQ_PLANT_SS) {
         Bs = rq_malloc(n * ncols * sizeof *Bs);
         Cs = rq_malloc(nrows * n * sizeof *Cs);

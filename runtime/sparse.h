@@ -44,8 +44,6 @@ typedef struct rq_triplets {
 /* The factorisation statistics of a plant and of its last evaluation. */
 typedef struct rq_sparse_info {
     size_t n, nnz;         /* order, entries of the union pattern */
-    double lu_nnz;         /* entries of L + U (UMFPACK's estimate from the symbolic analysis) */
-    double mem_bytes;      /* UMFPACK's peak memory estimate for one numeric factorisation */
     double t_symbolic;     /* seconds for the ordering and symbolic analysis */
 } rq_sparse_info;
 
@@ -65,9 +63,12 @@ void rq_sparse_get_info(const rq_sparse *sp, rq_sparse_info *info);
  * V[:, cols[j]] (displacement per force), omega >= 0.  rcond_min (may be
  * NULL) gets the smallest reciprocal condition estimate; on RQ_ERR_NUMERIC
  * (Z singular, rcond below RQ_LA_RCOND_MIN or a non-finite result) *bad
- * (may be NULL) is the frequency's index.  The frequencies run one after
- * the other (each factorisation holds the memory of L and U). */
+ * (may be NULL) is the lowest such frequency's index.  The frequencies are
+ * tasks of the pool on nthreads workers (<= 0: one per core), each worker
+ * holding one factorisation at a time; the result does not depend on the
+ * thread count. */
 rq_status rq_sparse_receptance(const rq_sparse *sp, size_t nrows, const size_t *rows, size_t ncols, const size_t *cols,
-                               size_t nw, const double *omega, rq_cplx *G, size_t ld, double *rcond_min, size_t *bad);
+                               size_t nw, const double *omega, rq_cplx *G, size_t ld, int nthreads, double *rcond_min,
+                               size_t *bad);
 
 #endif
