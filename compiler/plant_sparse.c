@@ -605,6 +605,10 @@ int rq_plant_source_sparse(rq_session *s, const rq_doc *doc, const rq_node *src,
         rq_error(s, src->span, "sparse", "%s", err);
         goto done;
     }
+    if (rq_sparse_set_components(p->sp, comp) != RQ_OK) {
+        s->oom = 1;
+        goto done;
+    }
     rc = 0;
 done:
     for (int k = 0; k < 3; k++) mm_free(&m[k]);

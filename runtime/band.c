@@ -22,6 +22,7 @@
 #include "mem.h"
 #include "network.h"
 #include "results.h"
+#include "sparse.h"
 
 static double pi_of(const rq_rt_study *st, const unsigned char *occ, const rq_seat_result *seat)
 {
@@ -130,6 +131,7 @@ static double net_mass_z(const rq_network *net)
  * matrix in physical coordinates (state-space and modal plants). */
 static double plant_mass_z(const rq_plant *p)
 {
+    if (p->form == RQ_PLANT_SPARSE) return rq_sparse_mass_z(p->sp);
     if (p->form != RQ_PLANT_MCK || p->m < p->n) return -1;
     double *r = rq_calloc(p->n + 1, sizeof *r);
     if (!r) return -1;

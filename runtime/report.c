@@ -189,7 +189,9 @@ rq_status rq_report_write(const rq_results *r, const rq_report_options *o, const
     /* Hundreds of small solves on threads of our own: with a threaded BLAS
      * they were ten times slower on two cores (rq_blas_set_threads). */
     char ferr[256];
-    rc = rq_report_frf_compute(r, R.o.frf_points ? R.o.frf_points : DEFAULT_POINTS, R.o.frf_from_hz, R.o.frf_to_hz,
+    /* a sparse plant costs one sparse factorisation per point: fewer points */
+    size_t frf_default = r->st->plant->form == RQ_PLANT_SPARSE ? SPARSE_POINTS : DEFAULT_POINTS;
+    rc = rq_report_frf_compute(r, R.o.frf_points ? R.o.frf_points : frf_default, R.o.frf_from_hz, R.o.frf_to_hz,
                                R.o.nthreads, &R.frf, ferr, sizeof ferr);
     R.has_frf = rc == RQ_OK;
     rq_status rd = RQ_OK;

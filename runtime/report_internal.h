@@ -29,6 +29,8 @@
 
 #define MAX_WARN 40
 #define DEFAULT_POINTS 400
+/* the same for a sparse plant (runtime/sparse.h): each point a sparse LU */
+#define SPARSE_POINTS 41
 #define INK "#222222"
 #define MUTED "#666666"
 #define TITLE_LEN 160     /* a figure title is cut at TITLE_LEN - 1 bytes */

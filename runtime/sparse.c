@@ -39,6 +39,7 @@ struct rq_sparse {
     SuiteSparse_long *ap, *ai; /* CSC of the union pattern */
     double *M, *C, *K;         /* values on it (C NULL when none) */
     double eta;
+    unsigned char *comp; /* component of each row (1..6), NULL when not known */
     size_t nchan;
     size_t *vp, *vi;
     double *vv;
@@ -58,7 +59,29 @@ void rq_sparse_free(rq_sparse *sp)
     rq_free(sp->vp);
     rq_free(sp->vi);
     rq_free(sp->vv);
+    rq_free(sp->comp);
     rq_free(sp);
+}
+
+rq_status rq_sparse_set_components(rq_sparse *sp, const int *comp)
+{
+    rq_free(sp->comp);
+    sp->comp = rq_malloc(sp->n + 1);
+    if (!sp->comp) return RQ_ERR_NOMEM;
+    for (size_t i = 0; i < sp->n; i++) sp->comp[i] = (unsigned char)comp[i];
+    return RQ_OK;
+}
+
+double rq_sparse_mass_z(const rq_sparse *sp)
+{
+    if (!sp->comp) return -1;
+    double m = 0;
+    for (size_t j = 0; j < sp->n; j++) {
+        if (sp->comp[j] != 3) continue;
+        for (size_t e = (size_t)sp->ap[j]; e < (size_t)sp->ap[j + 1]; e++)
+            if (sp->comp[sp->ai[e]] == 3) m += sp->M[e];
+    }
+    return m;
 }
 
 void rq_sparse_get_info(const rq_sparse *sp, rq_sparse_info *info) { *info = sp->info; }

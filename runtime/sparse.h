@@ -57,6 +57,12 @@ rq_status rq_sparse_new(size_t n, const rq_triplets *M, const rq_triplets *C, co
                         size_t nchan, const size_t *vp, const size_t *vi, const double *vv, rq_sparse **out,
                         char *err, size_t errlen);
 void rq_sparse_free(rq_sparse *sp);
+/* The components (1..6: x y z rx ry rz) of the n rows, for the mass: copied;
+ * RQ_ERR_NOMEM. */
+rq_status rq_sparse_set_components(rq_sparse *sp, const int *comp);
+/* r^T M r with r the unit z translation of every row of component 3 (the
+ * mass the loads' take-off mass is checked against); -1 without components. */
+double rq_sparse_mass_z(const rq_sparse *sp);
 void rq_sparse_get_info(const rq_sparse *sp, rq_sparse_info *info);
 
 /* Receptance G[i + j*ld + k*ld*ncols] = V[:, rows[i]]^T Z(omega[k])^-1
