@@ -3,11 +3,11 @@
 
 Usage: /usr/bin/python3 examples/airframe/gen_airframe.py [OUTDIR] [--elements N]
 
-Writes OUTDIR (default examples/airframe/fe) M.mtx, K.mtx, C.mtx (Matrix
+Writes OUTDIR (default examples/airframe/sparse/fe) M.mtx, K.mtx, C.mtx (Matrix
 Market coordinate, symmetric storage, lower triangle), dofs.csv (the DOF
-map: grid,component per matrix row) and grids.yaml (the named grids,
-included by nothing: plant-fe.yaml lists the same ids, which this script
-checks).  The matrices are not committed (about 100 MB); this script
+map: grid,component per matrix row), grids.yaml (the named grids:
+sparse/plant-fe.yaml lists the same ids, which this script checks) and
+geometry.npz (node coordinates and beta, for bench/sparse_airframe.py).  The matrices are not committed (about 100 MB); this script
 regenerates them bit for bit (no random numbers).
 
 The model: a 3-D space frame of aluminium beams (Euler-Bernoulli, 12 DOFs,
@@ -32,7 +32,7 @@ import sys
 import numpy as np
 import scipy.sparse as sps
 
-OUT = "examples/airframe/fe"
+OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "sparse", "fe")
 NEL = 12
 args = sys.argv[1:]
 if "--elements" in args:
@@ -295,5 +295,13 @@ with open(os.path.join(OUT, "grids.yaml"), "w") as f:
     for nm in sorted(named):
         f.write("%s: %d\n" % (nm, named[nm] + 1))
 np.savez(os.path.join(OUT, "geometry.npz"), xyz=X, beta=BETA)
+pf = os.path.join(os.path.dirname(os.path.abspath(__file__)), "sparse", "plant-fe.yaml")
+if os.path.exists(pf):  # the committed plant names the same grid ids
+    import re
+    text = open(pf).read()
+    for nm, j in named.items():
+        m = re.search(r"^  %s: (\d+)$" % re.escape(nm), text, re.M)
+        if nm != "deck" and (not m or int(m.group(1)) != j + 1):
+            raise SystemExit("plant-fe.yaml: grid %s should be %d" % (nm, j + 1))
 print("%d nodes, %d DOFs, %d elements, K: %d stored entries, mass %.1f kg (structure %.1f kg)"
       % (nn, n, ne, sps.tril(K).nnz, total, struct_mass))

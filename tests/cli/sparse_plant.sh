@@ -13,7 +13,10 @@
 #      a repeated DOF, a grid missing from the DOF map, entries above the
 #      diagonal of a symmetric file), and an undamped plant at its natural
 #      frequency: a numerical failure, exit 1;
-#  (d) `rideq info` names the form.
+#  (d) `rideq info` names the form;
+#  (e) a study (two seats, two harmonics, an absorber, the overall rating)
+#      on the sparse plant equals the same study on the state-space twin to
+#      1e-10 (seat a_w, accelerations, PI).
 set -eu
 PATH=/usr/bin:$PATH  # Debian's python3, with python3-numpy
 R=${RIDEQ:-build/rideq}
@@ -59,6 +62,61 @@ assert e1 < 1e-10, e1
 assert e2 < 1e-10, e2
 # the loss factor changes the answer (the test can fail)
 assert worst(eta, ss) > 1e-3
+PY
+# (e) the whole study on it: seats on grids a and c, hub-like loads at b,
+# an absorber between b.z and the direction channel; the sparse plant
+# against its state-space twin, every configuration and distribution
+cat >"$T/seats.yaml" <<EOF2
+rideq: 1
+kind: seatmap
+seat: {use: $(pwd)/examples/seats/paper-seat.yaml, floor: floor, surface: surface}
+rating: {node: surface, axes: [z]}
+seats:
+  - {name: S1, role: crew, floor: a}
+  - {name: S2, role: passenger, floor: c}
+EOF2
+cat >"$T/loads.yaml" <<'EOF2'
+rideq: 1
+kind: loads
+harmonics:
+  - {frequency: 24.75, forces: {b.z: 100, b.x: 30}}
+  - {frequency: 11.0, forces: {diag: 50}}
+EOF2
+for pl in sparse ss; do
+  cat >"$T/study-$pl.yaml" <<EOF2
+rideq: 1
+kind: study
+plant: $pl.yaml
+loads: loads.yaml
+seatmap: seats.yaml
+configurations:
+  baseline: {}
+  msa:
+    devices:
+      - {name: a1, use: $(pwd)/examples/helicopter/msa-absorber.yaml, params: {f: 24.75, m_b: 0.5, k_s: 2.0e4}, attach: {A: b.z, B: diag}}
+baseline: baseline
+EOF2
+  "$R" run "$T/study-$pl.yaml" -o "$T/r-$pl" --json --no-report --overall >"$T/r-$pl.json" 2>"$T/r-$pl.err" ||
+    { cat "$T/r-$pl.err"; fail "run on $pl"; }
+done
+python3 - "$T" <<'PY' || fail "the studies differ"
+import json, sys
+d = sys.argv[1]
+a, b = (json.load(open(f"{d}/r-{p}.json")) for p in ("sparse", "ss"))
+w = 0.0
+assert len(a["configurations"]) == 2
+for c in a["configurations"]:
+    ca, cb = a["configurations"][c], b["configurations"][c]
+    w = max(w, abs(ca["pi"] - cb["pi"]) / cb["pi"])
+    for s in ("S1", "S2"):
+        x, y = ca["seats"][s], cb["seats"][s]
+        w = max(w, abs(x["a_w"]["z"] - y["a_w"]["z"]) / y["a_w"]["z"])
+        z1, z2 = x["acceleration"]["z"], y["acceleration"]["z"]
+        for r1, i1, r2, i2 in zip(z1["re"], z1["im"], z2["re"], z2["im"]):
+            w = max(w, abs(complex(r1, i1) - complex(r2, i2)) / abs(complex(r2, i2)))
+assert w < 1e-10, w
+assert a["overall"] and json.dumps(a["overall"]) != "null"
+print(f"study on the sparse plant vs its state-space twin: {w:.2e}")
 PY
 # (d)
 "$R" info "$T/sparse.yaml" | grep -q "form: sparse" || fail "info form"
