@@ -11,7 +11,7 @@ examples/airframe/gen_airframe.py when fe/ is missing):
    CPU time and peak RSS of the rideq process (os.wait4) — the reference;
 2. the channel receptance at N_b/rev by rideq (rideq frf, all 104 channels
    driven) against SciPy's SuperLU (scipy.sparse.linalg.splu on the same
-   matrices, COLAMD and MMD(A^T + A) orderings): times and the largest
+   matrices, its default COLAMD ordering): times and the largest
    difference;
 3. the modal route: the lowest modes of the same M, K (scipy eigsh,
    shift-invert), modal plants of 50 ... 400 modes (rigid-body modes at
@@ -160,7 +160,9 @@ for resp in fr["responses"]:
     G_rq[idx[resp["output"]], idx[resp["drive"]]] = complex(resp["re"][0], resp["im"][0])
 Z = (K + 1j * W_NB * C - W_NB**2 * M).tocsc()
 res_splu = {}
-for perm in ("COLAMD", "MMD_AT_PLUS_A"):
+# SuperLU's default ordering; MMD_AT_PLUS_A (minimum degree on A^T + A) did
+# not finish its factorisation within 4 minutes here
+for perm in ("COLAMD",):
     t0 = time.monotonic()
     lu = sla.splu(Z, permc_spec=perm)
     t_fac = time.monotonic() - t0

@@ -3,9 +3,12 @@
 
 Usage: /usr/bin/python3 examples/airframe/gen_airframe.py [OUTDIR] [--elements N]
 
+(--elements 1: the same airframe with one element per member, about 4 000
+DOFs and the same grid ids, for the tests.)
+
 Writes OUTDIR (default examples/airframe/sparse/fe) M.mtx, K.mtx, C.mtx (Matrix
 Market coordinate, symmetric storage, lower triangle), dofs.csv (the DOF
-map: grid,component per matrix row), grids.yaml (the named grids:
+map: grid,component per matrix row), grids.csv (the named grids:
 sparse/plant-fe.yaml lists the same ids, which this script checks) and
 geometry.npz (node coordinates and beta, for bench/sparse_airframe.py).  The matrices are not committed (about 100 MB); this script
 regenerates them bit for bit (no random numbers).
@@ -20,7 +23,7 @@ seat grids (CKPT1 ... CBN4L at y = +-0.6 m), a transmission deck at
 z = 0.3 m with the four strut feet (frame_fl ... frame_ar), the gearbox
 (700 kg) on four axial struts (50 MN/m) with a rocking restraint, the mast
 (10 elements) and the hub (450 kg).  Every frame member is divided into
---elements beam elements (default 12), which makes about 1.0e5 DOFs.
+--elements beam elements (default 12), which makes 107 250 DOFs.
 Non-structural mass is lumped on the cabin and tail joints so that the
 airframe has the stick model's 6588.6 kg.  Damping: C = beta K (stiffness
 proportional, 2 % of critical at N_b/rev = 24.75 Hz), which the modal route
@@ -74,16 +77,25 @@ sections = {
 }
 
 
+members = []  # (a, b, section, elements): subdivided once every joint exists
+
+
 def member(a, b, sec, nel=None):
-    """A member from node a to b in nel elements (internal nodes made)."""
-    nel = nel or NEL
-    pa, pb = nodes[a], nodes[b]
-    prev = a
-    for k in range(1, nel):
-        cur = node(pa + (pb - pa) * k / nel)
-        elems.append((prev, cur, sec))
-        prev = cur
-    elems.append((prev, b, sec))
+    """A member from joint a to joint b in nel elements (default NEL)."""
+    members.append((a, b, sec, nel or NEL))
+
+
+def subdivide():
+    """The members' elements; their internal nodes are numbered after every
+    joint, so the joints' (and the named grids') ids do not depend on NEL."""
+    for a, b, sec, nel in members:
+        pa, pb = nodes[a], nodes[b]
+        prev = a
+        for k in range(1, nel):
+            cur = node(pa + (pb - pa) * k / nel)
+            elems.append((prev, cur, sec))
+            prev = cur
+        elems.append((prev, b, sec))
 
 
 # ---- cabin tube ------------------------------------------------------------
@@ -125,10 +137,10 @@ for f, x in enumerate(XC):
     r = node((x, 0.6, -0.6), names[0])
     c = node((x, 0.0, -0.6))
     l = node((x, -0.6, -0.6), names[1])
-    member(ring[f][special[("floor", 1)]], r, "floor", max(2, NEL // 4))
-    member(r, c, "floor", max(2, NEL // 2))
-    member(c, l, "floor", max(2, NEL // 2))
-    member(l, ring[f][special[("floor", -1)]], "floor", max(2, NEL // 4))
+    member(ring[f][special[("floor", 1)]], r, "floor", max(1, NEL // 4))
+    member(r, c, "floor", max(1, NEL // 2))
+    member(c, l, "floor", max(1, NEL // 2))
+    member(l, ring[f][special[("floor", -1)]], "floor", max(1, NEL // 4))
     floor_rows.append((r, c, l))
 for f in range(len(XC) - 1):
     for k in range(3):
@@ -140,14 +152,14 @@ for x, names in ((4.6, ("frame_fr", "frame_fl")), (5.0, (None, None)), (5.4, ("f
     r = node((x, 0.35, 0.3), names[0])
     c = node((x, 0.0, 0.3), "deck" if x == 5.0 else None)
     l = node((x, -0.35, 0.3), names[1])
-    member(ring[f][special[("deck", 1)]], r, "deck", max(2, NEL // 2))
-    member(r, c, "deck", max(2, NEL // 4))
-    member(c, l, "deck", max(2, NEL // 4))
-    member(l, ring[f][special[("deck", -1)]], "deck", max(2, NEL // 2))
+    member(ring[f][special[("deck", 1)]], r, "deck", max(1, NEL // 2))
+    member(r, c, "deck", max(1, NEL // 4))
+    member(c, l, "deck", max(1, NEL // 4))
+    member(l, ring[f][special[("deck", -1)]], "deck", max(1, NEL // 2))
     deck[x] = (r, c, l)
 for xa, xb in ((4.6, 5.0), (5.0, 5.4)):
     for k in range(3):
-        member(deck[xa][k], deck[xb][k], "deck", max(2, NEL // 2))
+        member(deck[xa][k], deck[xb][k], "deck", max(1, NEL // 2))
 # ---- tail boom ---------------------------------------------------------------
 NT = 12
 XT = [8.0 + 0.5 * k for k in range(11)]
@@ -170,6 +182,8 @@ gb = node((5.0, 0.0, 1.2), "gearbox")
 hub = node((5.0, 0.0, 2.2), "hub")
 member(gb, hub, "mast", 10)
 struts = [("frame_fl", 5.0e7), ("frame_fr", 5.0e7), ("frame_al", 5.0e7), ("frame_ar", 5.0e7)]
+njoints = len(nodes)
+subdivide()
 
 nn = len(nodes)
 n = 6 * nn
@@ -291,9 +305,9 @@ with open(os.path.join(OUT, "dofs.csv"), "w") as f:
     for j in range(nn):
         for c in range(1, 7):
             f.write("%d,%d\n" % (j + 1, c))
-with open(os.path.join(OUT, "grids.yaml"), "w") as f:
+with open(os.path.join(OUT, "grids.csv"), "w") as f:
     for nm in sorted(named):
-        f.write("%s: %d\n" % (nm, named[nm] + 1))
+        f.write("%s,%d\n" % (nm, named[nm] + 1))
 np.savez(os.path.join(OUT, "geometry.npz"), xyz=X, beta=BETA)
 pf = os.path.join(os.path.dirname(os.path.abspath(__file__)), "sparse", "plant-fe.yaml")
 if os.path.exists(pf):  # the committed plant names the same grid ids
@@ -301,7 +315,7 @@ if os.path.exists(pf):  # the committed plant names the same grid ids
     text = open(pf).read()
     for nm, j in named.items():
         m = re.search(r"^  %s: (\d+)$" % re.escape(nm), text, re.M)
-        if nm != "deck" and (not m or int(m.group(1)) != j + 1):
+        if nm != "deck" and (not m or int(m.group(1)) != j + 1):  # deck: a grid the plant does not name
             raise SystemExit("plant-fe.yaml: grid %s should be %d" % (nm, j + 1))
 print("%d nodes, %d DOFs, %d elements, K: %d stored entries, mass %.1f kg (structure %.1f kg)"
       % (nn, n, ne, sps.tril(K).nnz, total, struct_mass))

@@ -18,6 +18,10 @@ rm -rf "$T"/examples/*/results "$T"/examples/*/*/results
 "$R" export "$T/examples/helicopter/plant.yaml" -o "$T/examples/helicopter/statespace/plant.mat" >/dev/null \
   || fail "export for the statespace route"
 sh "$T/examples/helicopter/envelope/generate.sh" "$R" >/dev/null || fail "envelope/generate.sh"
+# the finite-element airframe's matrices (not committed): its small variant
+# (one element per member, the same grid ids)
+rm -rf "$T/examples/airframe/sparse/fe"
+/usr/bin/python3 "$T/examples/airframe/gen_airframe.py" --elements 1 >/dev/null || fail "gen_airframe.py"
 
 n=0
 for f in $(cd "$T" && find examples -name '*.yaml' | sort); do

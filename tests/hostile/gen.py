@@ -104,7 +104,7 @@ def copy_tree(g):
     if os.path.exists(g.tree):
         shutil.rmtree(g.tree)
     shutil.copytree(os.path.join(ROOT, "examples"), g.tree, symlinks=False,
-                    ignore=shutil.ignore_patterns("results"))
+                    ignore=shutil.ignore_patterns("results", "fe"))  # fe: generated airframe matrices (60 MB)
     diag = os.path.join(g.tree, "diag")
     os.makedirs(diag)
     for sub in ("inc", "data"):

@@ -8,7 +8,7 @@ doc: >
   four struts, mast and hub), used as the plant itself: sparse M, C, K and a
   sparse LU per harmonic, no modal truncation.  The matrices are not in the
   repository: run `/usr/bin/python3 examples/airframe/gen_airframe.py` first
-  (writes examples/airframe/fe/, about 60 MB).  The named grids carry the
+  (writes examples/airframe/sparse/fe/, about 60 MB).  The named grids carry the
   stick model's names (examples/helicopter/airframe.yaml), so its loads,
   seat map and devices apply unchanged; the strut channels are along the
   struts, as in examples/helicopter/plant.yaml.
@@ -19,22 +19,22 @@ source:
     C: fe/C.mtx          # C = beta K: 2 % of critical at N_b/rev
     dofs: fe/dofs.csv
 grids:
-  CKPT1: 12580
-  CKPT2: 12582
-  CBN1R: 12631
-  CBN1L: 12633
-  CBN2R: 12665
-  CBN2L: 12667
-  CBN3R: 12699
-  CBN3L: 12701
-  CBN4R: 12733
-  CBN4L: 12735
-  frame_fl: 13298
-  frame_fr: 13296
-  frame_al: 13332
-  frame_ar: 13330
-  gearbox: 17865
-  hub: 17866
+  CKPT1: 394
+  CKPT2: 396
+  CBN1R: 403
+  CBN1L: 405
+  CBN2R: 409
+  CBN2L: 411
+  CBN3R: 415
+  CBN3L: 417
+  CBN4R: 421
+  CBN4L: 423
+  frame_fl: 435
+  frame_fr: 433
+  frame_al: 441
+  frame_ar: 439
+  gearbox: 574
+  hub: 575
 channels:
   strut_fl_top: {node: gearbox, direction: [0.4, 0.35, 0.9]}
   strut_fl_bot: {node: frame_fl, direction: [0.4, 0.35, 0.9]}
