@@ -176,7 +176,26 @@ expect 2 "sparse.yaml:[0-9]*:6: error: grid 999 ('c') is not in the DOF map" -- 
 mk order
 sed -i '3s/^72 72/73 73/' "$T/order/K.mtx"
 expect 2 "K.mtx:3:1: error: K is 73 x 73, M is 72 x 72" -- "$R" check "$T/order/sparse.yaml"
+# modal damping is not for a sparse plant
+mk md
+printf 'damping: {modal: 0.02}\n' >> "$T/md/sparse.yaml"
+expect 2 "sparse.yaml:[0-9]*:10: error: modal damping of a sparse plant is not supported" -- "$R" check "$T/md/sparse.yaml"
 # singular at a natural frequency (undamped): a numerical failure
 grep -v "C: C.mtx" "$T/sparse.yaml" > "$T/undamped.yaml"
 expect 1 "is a pole of the plant" -- "$R" frf "$T/undamped.yaml" --drive a.z --freq "3,$FN"
+# (f) the example study on the airframe of examples/airframe (its 3 504-DOF
+# variant with one element per member, the grid ids of the full model):
+# it runs, the plant's mass is the generator's 6588.6 kg, and the
+# monolithic check refuses a sparse plant
+mkdir -p "$T/ex"
+cp -r examples/airframe examples/helicopter examples/absorbers examples/seats examples/occupants "$T/ex/"
+rm -rf "$T/ex/airframe/sparse/fe"
+python3 "$T/ex/airframe/gen_airframe.py" --elements 1 > "$T/gen.txt" || fail "gen_airframe.py --elements 1"
+grep -q "^584 nodes, 3504 DOFs" "$T/gen.txt" || { cat "$T/gen.txt"; fail "the 1-element airframe"; }
+"$R" run "$T/ex/airframe/sparse/study-fe.yaml" -o "$T/fe-out" --no-report > "$T/fe.txt" 2> "$T/fe.err" || { cat "$T/fe.err"; fail "the example study"; }
+grep -q "^plant fe-airframe: 3504 DOFs" "$T/fe.txt" || fail "the plant line"
+grep -q "^mass: plant 6588.6 kg " "$T/fe.txt" || { cat "$T/fe.txt"; fail "the plant's mass"; }
+grep -c "^msa+mva " "$T/fe.txt" | grep -q 1 || fail "four configurations"
+expect 2 "the monolithic check needs a dense plant; 'fe-airframe' is sparse (3504 DOFs)" -- \
+  "$R" run "$T/ex/airframe/sparse/study-fe.yaml" -o "$T/fe-mono" --no-report --monolithic
 echo "sparse plant: ok"
