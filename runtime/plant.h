@@ -5,6 +5,7 @@
  *   RQ_PLANT_SS     x' = A x + B f,  y = C x + D f          (state space)
  *   RQ_PLANT_MCK    M q'' + C q' + K q = V f,  y = V^T q     (structural)
  *   RQ_PLANT_MODAL  the MCK form in modal coordinates, diagonal matrices
+ *   RQ_PLANT_SPARSE the MCK form with sparse M, C, K (runtime/sparse.h)
  * Inputs are forces (or moments); outputs have a quantity (displacement,
  * velocity, acceleration).  In the MCK and modal forms every channel is both
  * an input and a displacement output through one column of V (collocated),

@@ -8,13 +8,13 @@ masses, rotations with inertias) joined by springs in every component to
 their neighbours, with a viscous C = a M + b K + a few dashpots and a loss
 factor; M, C, K written as Matrix Market coordinate files (K and C with
 symmetric storage, M general), the DOF map (grid,component), the sparse
-plant YAML and, for the independent dense route, the state space
-x = [q; q'] of the same model as dense Matrix Market arrays (with the loss
-factor folded into a frequency-independent structural damping is not
-possible in a state space, so the state-space twin gets eta = 0 and the
-test compares a second sparse plant with loss factor against NumPy).
-NumPy's dense complex solve of Z(w) at the test frequencies is written too
-(reference.csv: freq, row, col, re, im) for the loss-factor plant.
+plant YAML (sparse.yaml: viscous C only; sparse-eta.yaml: with a loss
+factor) and, for the independent dense route, the state space x = [q; q']
+of the viscous model as dense Matrix Market arrays (ss.yaml; a loss factor
+K (1 + j eta) has no state space).  NumPy's dense complex solve of Z(w) of
+the loss-factor plant at the test frequencies is written too
+(reference.csv: freq, row, col, re, im).  --singular prints an elastic
+natural frequency of the undamped model.
 """
 import os
 import sys
