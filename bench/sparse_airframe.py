@@ -219,7 +219,9 @@ fixed = np.array([row_of[(plant["grids"]["gearbox"], c + 1)] for c in range(6)])
 free = np.setdiff1d(np.arange(n), fixed)
 Kff = K[free][:, free].tocsc()
 X = np.zeros_like(W)
-X[free] = sla.splu(Kff).solve(W[free])
+luK = sla.splu(Kff)
+X[free] = luK.solve(W[free])
+X[free] += luK.solve(W[free] - Kff @ X[free])  # one step of refinement: G_e to ~1e-12, not 1e-9
 Y = X - Phr @ (Phr.T @ (M @ X))
 Ge = Vd.T @ Y
 Ge = 0.5 * (Ge + Ge.T)
@@ -255,9 +257,9 @@ def write_modal(nm, nmodes, residual):
     return os.path.join(WORK, "study-" + nm + ".yaml")
 
 
-print("\n| modes | highest mode (Hz) | residual | seat a_w, max rel. error | seat a_w, max error / largest a_w | a_v, max rel. error | PI, max rel. error | rideq run (s) |")
-print("|---:|---:|---|---:|---:|---:|---:|---:|")
-table = []
+print("\n| modes | highest mode (Hz) | residual | seat a_w, max rel. error | baseline only | seat a_w, max error / largest a_w | a_v, max rel. error | PI, max rel. error | rideq run (s) |")
+print("|---:|---:|---|---:|---:|---:|---:|---:|---:|")
+table, table_base = [], []
 for nmodes in MODES:
     for residual in (False, True):
         nm = "modal%d%s" % (nmodes, "r" if residual else "")
@@ -271,13 +273,21 @@ for nmodes in MODES:
         e_aw = max(abs(aw[k][a] - ref_aw[k][a]) / ref_aw[k][a] for k in ref_aw for a in range(3)
                    if ref_aw[k][a] >= 0.05 * big[k[0]])
         e_all = max(np.max(np.abs(aw[k][:3] - ref_aw[k][:3])) / big[k[0]] for k in ref_aw)
+        e_base = max(abs(aw[k][a] - ref_aw[k][a]) / ref_aw[k][a] for k in ref_aw for a in range(3)
+                     if k[0] == "baseline" and ref_aw[k][a] >= 0.05 * big[k[0]])
         e_av = max(abs(aw[k][3] - ref_aw[k][3]) / ref_aw[k][3] for k in ref_aw)
         e_pi = max(abs(pi[c] - ref_pi[c]) / ref_pi[c] for c in ref_pi)
-        print("| %d | %.1f | %s | %.3g %% | %.3g %% | %.3g %% | %.3g %% | %.2f |"
-              % (nmodes, f[5 + nmodes], "static" if residual else "none", 100 * e_aw, 100 * e_all, 100 * e_av,
-                 100 * e_pi, wall_m))
+        print("| %d | %.1f | %s | %.3g %% | %.3g %% | %.3g %% | %.3g %% | %.3g %% | %.2f |"
+              % (nmodes, f[5 + nmodes], "static" if residual else "none", 100 * e_aw, 100 * e_base, 100 * e_all,
+                 100 * e_av, 100 * e_pi, wall_m))
         rows.append(["modal", nmodes, "static" if residual else "none", wall_m, cpu_m, rss_m, "", e_aw, e_av, e_pi])
         table.append((nmodes, residual, e_aw))
+        table_base.append((nmodes, residual, e_base))
+for residual in (False, True):
+    ok = [m for m, r, e in table_base if r == residual and e < 0.01]
+    print("modal route %s residual, baseline: %s" % ("with" if residual else "without",
+                                                      "1 %% accuracy of every seat a_w from %d modes" % min(ok) if ok
+                                                      else "no mode count tried reaches 1 % on every seat a_w"))
 for residual in (False, True):
     ok = [m for m, r, e in table if r == residual and e < 0.01]
     print("modal route %s residual: %s" % ("with" if residual else "without",
