@@ -524,7 +524,20 @@ static int load_configs(rq_session *s, rq_rt_study *st, const rq_doc *sd)
         for (size_t k = 0; k < n; k++) {
             const rq_node *dn = list[k];
             if (rq_device_is_active(dn)) { /* devicec.c */
-                if (rq_device_active(s, sd, dn, st, &c->act[c->nact++]) != 0) bad++;
+                if (rq_device_active(s, sd, dn, st, &c->act[c->nact++]) != 0) {
+                    bad++;
+                } else if (c->act[c->nact - 1].kind == RQ_DEV_SS && st->plant->form == RQ_PLANT_SPARSE) {
+                    /* the closed-loop pole check (runtime/stability.c) needs
+                     * the plant's state space */
+                    rq_diag_note(s,
+                                 rq_error(s, dn->span, "active-sparse",
+                                          "device '%s' closes a loop, and the closed-loop poles of a sparse plant "
+                                          "are not computed (it has no dense state space)",
+                                          c->act[c->nact - 1].name),
+                                 "a measured table (frf:) or harmonic optimal control (hoc:) needs no pole check; "
+                                 "or give the plant as modal data");
+                    bad++;
+                }
                 continue;
             }
             const rq_node *nm = rq_map_get(dn, "name");

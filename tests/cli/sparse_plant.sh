@@ -198,4 +198,26 @@ grep -q "^mass: plant 6588.6 kg " "$T/fe.txt" || { cat "$T/fe.txt"; fail "the pl
 grep -c "^msa+mva " "$T/fe.txt" | grep -q 1 || fail "four configurations"
 expect 2 "the monolithic check needs a dense plant; 'fe-airframe' is sparse (3504 DOFs)" -- \
   "$R" run "$T/ex/airframe/sparse/study-fe.yaml" -o "$T/fe-mono" --no-report --monolithic
+# (g) active devices on the sparse plant: harmonic optimal control runs
+# (the AVC example on the airframe), a device that closes a loop is
+# refused at its line (no dense state space for the pole check)
+sed 's#^plant: plant.yaml#plant: ../airframe/sparse/plant-fe.yaml#; s#^loads: loads.yaml#loads: ../airframe/sparse/loads-nb.yaml#' \
+  "$T/ex/helicopter/study-avc.yaml" > "$T/ex/helicopter/avc-fe.yaml"
+"$R" run "$T/ex/helicopter/avc-fe.yaml" -o "$T/avc-out" --no-report > "$T/avc.txt" 2> "$T/avc.err" || { cat "$T/avc.err"; fail "the AVC study on the sparse plant"; }
+grep -q "^avc+msa " "$T/avc.txt" || fail "the AVC configurations"
+sed -n '/^configurations:/q;p' "$T/ex/helicopter/avc-fe.yaml" > "$T/ex/helicopter/loop-fe.yaml"
+cat >> "$T/ex/helicopter/loop-fe.yaml" <<'EOF2'
+configurations:
+  baseline: {}
+  loop:
+    devices:
+      - name: ctl
+        sensors: [{channel: CKPT1.z, quantity: velocity}]
+        actuators: [frame_fl.z]
+        transfer: {num: [[[150]]], den: [[[1, 40]]]}
+baseline: baseline
+EOF2
+expect 2 "device 'ctl' closes a loop, and the closed-loop poles of a sparse plant are not computed" -- \
+  "$R" check "$T/ex/helicopter/loop-fe.yaml"
+grep -q "loop-fe.yaml:[0-9]*:9: error: device 'ctl'" "$T/err" || { cat "$T/err"; fail "the error is not at the device's line"; }
 echo "sparse plant: ok"
