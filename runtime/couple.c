@@ -228,11 +228,12 @@ fail:
     return rc;
 }
 
-static size_t max_ports(const rq_rt_study *st, size_t conf)
+size_t rq_study_max_ports(const rq_rt_study *st, size_t conf)
 {
     size_t m = 1;
-    for (size_t d = 0; d < st->conf[conf].ndev; d++)
-        if (st->conf[conf].dev[d].nports > m) m = st->conf[conf].dev[d].nports;
+    for (size_t c = conf == RQ_ALL_CONFS ? 0 : conf; c < (conf == RQ_ALL_CONFS ? st->nconf : conf + 1); c++)
+        for (size_t d = 0; d < st->conf[c].ndev; d++)
+            if (st->conf[c].dev[d].nports > m) m = st->conf[c].dev[d].nports;
     for (size_t s = 0; s < st->nseats; s++) {
         if (st->seat[s].empty.at.nports > m) m = st->seat[s].empty.at.nports;
         if (st->seat[s].occupied.at.nports > m) m = st->seat[s].occupied.at.nports;
@@ -240,7 +241,7 @@ static size_t max_ports(const rq_rt_study *st, size_t conf)
     return m;
 }
 
-static size_t max_outputs(const rq_rt_study *st)
+size_t rq_study_max_outputs(const rq_rt_study *st)
 {
     size_t m = 1;
     for (size_t s = 0; s < st->nseats; s++) {
@@ -433,7 +434,7 @@ rq_status rq_eval_coupled_hoc(const rq_rt_study *st, const rq_interface *ifc, si
                               const unsigned char *occ, rq_eval_out *out, rq_cplx *hoc_f, char *err, size_t errlen)
 {
     size_t nP = ifc->nP, nS = ifc->nS, nr = nP + nS;
-    size_t mp = max_ports(st, conf), mo = max_outputs(st);
+    size_t mp = rq_study_max_ports(st, conf), mo = rq_study_max_outputs(st);
     rq_status rc = RQ_ERR_NOMEM;
     rq_cplx *Z = rq_calloc(nP * nP + 1, sizeof *Z), *S = rq_malloc_array(nP * nP + 1, sizeof *S);
     rq_cplx *u = rq_malloc_array(nP + 1, sizeof *u), *ys = rq_malloc_array(nS + 1, sizeof *ys);

@@ -31,6 +31,7 @@ void rq_emit_seat_contact_json(rq_jsonw *w, const rq_results *r, size_t c, size_
 {
     const rq_rt_study *st = r->st;
     const rq_conf_result *cr = &r->conf[c];
+    if (!cr->sc) return; /* random and time-history loads rate no contact points (compiler/study.c) */
     const rq_seat_contact *sc = &cr->sc[s];
     rq_jsonw_key(w, "seat_value");
     if (sc->has_tx) {
@@ -122,7 +123,8 @@ void rq_write_contacts_csv(const rq_results *r, FILE *f)
         const rq_conf_result *cr = &r->conf[c];
         if (cr->failure) continue;
         for (size_t s = 0; s < st->nseats; s++) {
-            const rq_seat_contact *sc = &cr->sc[s];
+            static const rq_seat_contact none; /* no contact results (random loads): no SEAT */
+            const rq_seat_contact *sc = cr->sc ? &cr->sc[s] : &none;
             const char *role = st->seat[s].crew ? "crew" : "passenger";
             int occ = cr->seat[s].occupied;
             fprintf(f, "%s,%s,%s,%d,seat,surface", st->conf[c].name, st->seat[s].name, role, occ);

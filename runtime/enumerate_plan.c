@@ -205,25 +205,12 @@ typedef struct pscr {
     int xrated, yrated;
 } pscr;
 
-static size_t max_ports(const rq_rt_study *st)
-{
-    size_t maxp = 1;
-    for (size_t c = 0; c < st->nconf; c++)
-        for (size_t d = 0; d < st->conf[c].ndev; d++)
-            if (st->conf[c].dev[d].nports > maxp) maxp = st->conf[c].dev[d].nports;
-    for (size_t s = 0; s < st->nseats; s++) {
-        if (st->seat[s].empty.at.nports > maxp) maxp = st->seat[s].empty.at.nports;
-        if (st->seat[s].occupied.at.nports > maxp) maxp = st->seat[s].occupied.at.nports;
-    }
-    return maxp;
-}
-
 /* The arrays sized by the study alone; -1 when out of memory. */
 static int plan_alloc(plan *p, pscr *w)
 {
     const rq_rt_study *st = p->st;
     size_t nP = p->nP, nS = p->nS, nh = p->nh;
-    w->maxp = max_ports(st);
+    w->maxp = rq_study_max_ports(st, RQ_ALL_CONFS);
     w->prow = rq_malloc((nP + 1) * sizeof *w->prow);
     w->zw = rq_malloc((w->maxp * w->maxp + 1) * sizeof *w->zw);
     w->gf = rq_malloc((nh + 1) * sizeof *w->gf);

@@ -198,33 +198,6 @@ fail:
     return 1;
 }
 
-static size_t max_ports_all(const rq_rt_study *st)
-{
-    size_t m = 1;
-    for (size_t c = 0; c < st->nconf; c++)
-        for (size_t d = 0; d < st->conf[c].ndev; d++)
-            if (st->conf[c].dev[d].nports > m) m = st->conf[c].dev[d].nports;
-    for (size_t s = 0; s < st->nseats; s++) {
-        if (st->seat[s].empty.at.nports > m) m = st->seat[s].empty.at.nports;
-        if (st->seat[s].occupied.at.nports > m) m = st->seat[s].occupied.at.nports;
-    }
-    return m;
-}
-
-static size_t max_outputs_all(const rq_rt_study *st)
-{
-    size_t m = 1;
-    for (size_t s = 0; s < st->nseats; s++) {
-        const rq_rt_seatnet *nets[2] = {&st->seat[s].empty, &st->seat[s].occupied};
-        for (int k = 0; k < 2; k++)
-            if (nets[k]->at.net) {
-                size_t n = rq_network_output_count(nets[k]->at.net);
-                if (n > m) m = n;
-            }
-    }
-    return m;
-}
-
 /* Every node's transfers into T through the interface ifc of study tmp. */
 static rq_status coupled_all(const ctx *C, const rq_rt_study *tmp, const rq_interface *ifc, const size_t *in,
                              int nthreads, rq_cplx *T, char *err, size_t errlen)
@@ -235,8 +208,8 @@ static rq_status coupled_all(const ctx *C, const rq_rt_study *tmp, const rq_inte
     J.st = tmp;
     J.ifc = ifc;
     J.T = T;
-    J.mp = max_ports_all(tmp);
-    J.mo = max_outputs_all(tmp);
+    J.mp = rq_study_max_ports(tmp, RQ_ALL_CONFS);
+    J.mo = rq_study_max_outputs(tmp);
     size_t per = 3 * nP * nP + 3 * nP * nin + nS * nin + J.mp * J.mp + J.mp + J.mo + J.mp + tmp->nseats * J.mp + 1;
     rq_status rc = RQ_ERR_NOMEM;
     J.lcol = rq_malloc_array(nin + 1, sizeof *J.lcol);

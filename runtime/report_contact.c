@@ -36,7 +36,9 @@ void rq_rep_html_contacts(rq_svg *w, const rep *R)
 {
     const rq_rt_study *st = R->st;
     const rq_results *r = R->r;
-    int has[RQ_CP_COUNT] = {0};
+    int has[RQ_CP_COUNT] = {0}, any = 0;
+    for (size_t c = 0; c < st->nconf; c++) any |= r->conf[c].sc != NULL;
+    if (!any) return; /* random and time-history loads rate no contact points */
     for (size_t i = 0; i < st->ncontacts; i++) has[st->contact[i].point] = 1;
     rq_page_text(w, "h3", NULL, st->ncontacts ? "Contact points and seat transmissibility" : "Seat transmissibility");
     rq_page_text(w, "p", "note",

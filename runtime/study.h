@@ -205,6 +205,12 @@ void rq_rt_study_free(rq_rt_study *st);
 /* The harmonic-optimal-control actuators of configuration conf (the sum of
  * their na). */
 size_t rq_conf_hoc_count(const rq_rt_study *st, size_t conf);
+/* The most ports of any network attached in configuration conf (or in
+ * every configuration: RQ_ALL_CONFS) and of any seat, and the most outputs
+ * of any seat network: workspace sizes (at least 1). */
+#define RQ_ALL_CONFS ((size_t)-1)
+size_t rq_study_max_ports(const rq_rt_study *st, size_t conf);
+size_t rq_study_max_outputs(const rq_rt_study *st);
 /* Stations evaluated by a coupled solve: the named ones, then the contact
  * points' hidden ones. */
 static inline size_t rq_study_nsta(const rq_rt_study *st) { return st->nstations + st->nsta_hidden; }
