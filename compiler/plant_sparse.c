@@ -31,6 +31,7 @@
 
 #include "front.h"
 #include "matread.h"
+#include "nastran.h"
 #include "net.h"
 #include "plant.h"
 #include "plant_sparse.h"
@@ -337,7 +338,8 @@ static int mm_check_symmetric(rq_session *s, const char *path, const rq_node *at
             b++;
         }
         if (fabs(low - up) > 1e-12 * big) {
-            rq_span sp = {{path, m->line[first], 1}, {path, m->line[first], 2}};
+            /* an OUTPUT4 matrix has no lines: at the YAML field */
+            rq_span sp = m->line[first] > 0 ? (rq_span){{path, m->line[first], 1}, {path, m->line[first], 2}} : at->span;
             rq_diag *d = rq_error(s, sp, "not-symmetric",
                                   "%s is not symmetric: entry (%zu, %zu) is %.17g, entry (%zu, %zu) is %.17g", what,
                                   E[a].hi + 1, E[a].lo + 1, low, E[a].lo + 1, E[a].hi + 1, up);
@@ -451,6 +453,58 @@ static long find_dof(const gkey *k, size_t n, long long grid, int comp)
     return lo < n && k[lo].grid == grid && k[lo].comp == comp ? (long)k[lo].row : -1;
 }
 
+/* Matrix `what` named by the field at (its text: the matrix's name) of the
+ * OUTPUT4 file path into triplets, like a general Matrix Market file: both
+ * triangles as written (NASTRAN writes a symmetric matrix whole), checked
+ * for symmetry by the caller.  Square, real, of order n_expect when that is
+ * not 0. */
+static int op4_read_mm(rq_session *s, const char *path, const rq_node *at, const char *what, size_t n_expect,
+                       const char *n_from, mm *out)
+{
+    rq_op4 m;
+    rq_read_err e = {0, 0, "", 0};
+    rq_status st = rq_op4_read(path, at->text, limit_entries(s), rq_session_limit(s, RQ_LIMIT_FILE_BYTES), &m, &e);
+    if (st != RQ_OK) {
+        if (st == RQ_ERR_NOMEM) s->oom = 1;
+        else rq_nastran_error(s, path, at, what, &e);
+        return -1;
+    }
+    rq_data_file_add(s, path);
+    int rc = -1;
+    if (m.type >= 3) {
+        rq_error(s, at->span, "nastran", "%s: matrix '%s' is complex (type %d); a sparse plant's M, C, K are real", what,
+                 m.name, m.type);
+        goto done;
+    }
+    if (m.rows != m.cols || !m.rows) {
+        rq_error(s, at->span, "dimension", "%s: matrix '%s' is %zu x %zu; it must be square and not empty", what, m.name,
+                 m.rows, m.cols);
+        goto done;
+    }
+    if (n_expect && m.rows != n_expect) {
+        rq_error(s, at->span, "dimension", "%s: matrix '%s' is %zu x %zu, %s is %zu x %zu", what, m.name, m.rows, m.cols,
+                 n_from, n_expect, n_expect);
+        goto done;
+    }
+    out->n = m.rows;
+    out->nnz = m.nnz;
+    out->symmetric = 0;
+    out->i = rq_malloc((m.nnz + 1) * sizeof *out->i);
+    out->j = rq_malloc((m.nnz + 1) * sizeof *out->j);
+    out->v = rq_malloc((m.nnz + 1) * sizeof *out->v);
+    out->line = rq_calloc(m.nnz + 1, sizeof *out->line);
+    if (!out->i || !out->j || !out->v || !out->line) {
+        s->oom = 1;
+        mm_free(out);
+        goto done;
+    }
+    for (size_t k = 0; k < m.nnz; k++) out->i[k] = m.ri[k], out->j[k] = m.ci[k], out->v[k] = m.re[k];
+    rc = 0;
+done:
+    rq_op4_free(&m);
+    return rc;
+}
+
 int rq_plant_source_sparse(rq_session *s, const rq_doc *doc, const rq_node *src, rq_plant *p)
 {
     static const char *const mname[3] = {"M", "C", "K"};
@@ -465,14 +519,20 @@ int rq_plant_source_sparse(rq_session *s, const rq_doc *doc, const rq_node *src,
     double *vv = NULL;
     size_t n = 0;
     const char *n_from = NULL;
+    const rq_node *op4n = rq_map_get(src, "op4");
+    const char *op4 = op4n ? rq_path_join(s, doc->path, op4n->text) : NULL;
+    if (op4n && !op4) goto done;
     for (int k = 0; k < 3; k++) {
         mn[k] = rq_map_get(src, mname[k]);
         if (!mn[k]) continue;
-        const char *path = rq_path_join(s, doc->path, mn[k]->text);
+        /* with op4: the field names a matrix of that OUTPUT4 file */
+        const char *path = op4 ? op4 : rq_path_join(s, doc->path, mn[k]->text);
         if (!path) goto done;
         char what[8];
         snprintf(what, sizeof what, "%s", mname[k]);
-        if (mm_read(s, path, mn[k], what, n, n_from, &m[k]) != 0) goto done;
+        if (op4 ? op4_read_mm(s, path, mn[k], what, n, n_from, &m[k]) != 0
+                : mm_read(s, path, mn[k], what, n, n_from, &m[k]) != 0)
+            goto done;
         if (mm_check_symmetric(s, path, mn[k], what, &m[k]) != 0) goto done;
         if (!n) n = m[k].n, n_from = mname[k];
     }

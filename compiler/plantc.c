@@ -559,7 +559,7 @@ done:
 
 /* The error of a NASTRAN reader: at the data file's line and column when
  * it has them (with the YAML field as context), else at the field. */
-static void nastran_error(rq_session *s, const char *path, const rq_node *at, const char *what, const rq_read_err *e)
+void rq_nastran_error(rq_session *s, const char *path, const rq_node *at, const char *what, const rq_read_err *e)
 {
     rq_diag *d;
     if (e->line > 0) {
@@ -582,7 +582,7 @@ static int op4_diagonal(rq_session *s, const char *path, const rq_node *at, cons
     rq_status st = rq_op4_read(path, at->text, mat_limit(s), file_limit(s), &m, &e);
     if (st != RQ_OK) {
         if (st == RQ_ERR_NOMEM) s->oom = 1;
-        else nastran_error(s, path, at, what, &e);
+        else rq_nastran_error(s, path, at, what, &e);
         return -1;
     }
     int rc = -1;
@@ -775,7 +775,7 @@ static int modal_nastran(rq_session *s, const rq_doc *doc, const rq_node *src, c
         rq_status st = rq_pch_read_modes(path, sub ? (int)sub->num : 0, mat_limit(s), file_limit(s), &pm, &e);
         if (st == RQ_ERR_NOMEM) goto oom;
         if (st != RQ_OK) {
-            nastran_error(s, path, fnode, "the punch file", &e);
+            rq_nastran_error(s, path, fnode, "the punch file", &e);
             goto done;
         }
         nall = pm.nmodes;
@@ -807,7 +807,7 @@ static int modal_nastran(rq_session *s, const rq_doc *doc, const rq_node *src, c
         rq_status st = rq_op4_read(path, shn->text, mat_limit(s), file_limit(s), &sh, &e);
         if (st == RQ_ERR_NOMEM) goto oom;
         if (st != RQ_OK) {
-            nastran_error(s, path, st == RQ_ERR_IO ? fnode : shn, st == RQ_ERR_IO ? "the OUTPUT4 file" : "the mode shapes", &e);
+            rq_nastran_error(s, path, st == RQ_ERR_IO ? fnode : shn, st == RQ_ERR_IO ? "the OUTPUT4 file" : "the mode shapes", &e);
             goto done;
         }
         if (sh.type >= 3) {
@@ -866,7 +866,7 @@ static int modal_nastran(rq_session *s, const rq_doc *doc, const rq_node *src, c
         rq_free(mall);
         if (bad) goto done;
         if (rq_op4_dense(&sh, mat_limit(s), &X, &e) != RQ_OK) {
-            nastran_error(s, path, shn, "the mode shapes", &e);
+            rq_nastran_error(s, path, shn, "the mode shapes", &e);
             goto done;
         }
         S->rows = nch;

@@ -183,6 +183,43 @@ expect 2 "sparse.yaml:[0-9]*:10: error: modal damping of a sparse plant is not s
 # singular at a natural frequency (undamped): a numerical failure
 grep -v "C: C.mtx" "$T/sparse.yaml" > "$T/undamped.yaml"
 expect 1 "is a pole of the plant" -- "$R" frf "$T/undamped.yaml" --drive a.z --freq "3,$FN"
+# (e2) the same M, C, K as NASTRAN OUTPUT4 matrices (MGG, BGG, KGG) written
+# by the independent writer of tests/data/nastran (formatted dense, binary
+# big-endian sparse strings, binary little-endian BIGMAT): `op4:` gives the
+# same bytes of `rideq frf` as the Matrix Market files
+python3 - "$T" <<'PY' || fail "writing the OUTPUT4 files"
+import sys
+import numpy as np
+sys.path.insert(0, "tests/data/nastran")
+import nastran_write as nw
+d = sys.argv[1]
+def dense(name):
+    A = open(f"{d}/{name}.mtx").read().splitlines()
+    sym = "symmetric" in A[0]
+    L = [l for l in A if not l.startswith("%")]
+    n = int(L[0].split()[0])
+    a = np.zeros((n, n))
+    for l in L[1:]:
+        i, j, v = l.split()
+        a[int(i) - 1, int(j) - 1] = float(v)
+        if sym:
+            a[int(j) - 1, int(i) - 1] = float(v)
+    return a
+M, C, K = dense("M"), dense("C"), dense("K")
+mats = [("KGG", K), ("MGG", M), ("BGG", C)]
+nw.op4_ascii(f"{d}/fe-a.op4", mats, form="dense")
+nw.op4_binary(f"{d}/fe-b.op4", mats, endian=">", form="sparse")
+nw.op4_binary(f"{d}/fe-c.op4", mats, endian="<", form="bigmat")
+PY
+for v in a b c; do
+  sed "s#    M: M.mtx#    op4: fe-$v.op4\n    M: MGG#; s#    K: K.mtx#    K: KGG#; s#    C: C.mtx#    C: BGG#" "$T/sparse.yaml" > "$T/op4-$v.yaml"
+  grep -q "op4: fe-$v.op4" "$T/op4-$v.yaml" || fail "op4-$v.yaml"
+  "$R" frf "$T/op4-$v.yaml" --drive $ALL --freq $FREQ --csv > "$T/op4-$v.csv" || fail "frf of the OUTPUT4 plant $v"
+  cmp -s "$T/op4-$v.csv" "$T/sparse.csv" || fail "OUTPUT4 plant $v differs from the Matrix Market one"
+done
+sed "s#    K: KGG#    K: KHH#" "$T/op4-a.yaml" > "$T/op4-bad.yaml"
+expect 2 "no matrix 'KHH'" -- "$R" check "$T/op4-bad.yaml"
+grep -q "op4-bad.yaml:[0-9]*:[0-9]*: error" "$T/err" || { cat "$T/err"; fail "the missing matrix is not positioned"; }
 # (f) the example study on the airframe of examples/airframe (its 3 504-DOF
 # variant with one element per member, the grid ids of the full model):
 # it runs, the plant's mass is the generator's 6588.6 kg, and the
