@@ -517,7 +517,7 @@ int rq_plant_source_sparse(rq_session *s, const rq_doc *doc, const rq_node *src,
     gkey *keys = NULL;
     size_t *vp = NULL, *vi = NULL;
     double *vv = NULL;
-    size_t n = 0;
+    size_t n = 0, nnames = 0; /* nnames: the entries of p->in_name, p->out_name allocated */
     const char *n_from = NULL;
     const rq_node *op4n = rq_map_get(src, "op4");
     const char *op4 = op4n ? rq_path_join(s, doc->path, op4n->text) : NULL;
@@ -577,6 +577,7 @@ int rq_plant_source_sparse(rq_session *s, const rq_doc *doc, const rq_node *src,
     p->in_name = rq_calloc(maxch + 1, sizeof *p->in_name);
     p->out_name = rq_calloc(maxch + 1, sizeof *p->out_name);
     p->out_order = rq_calloc(maxch + 1, sizeof *p->out_order);
+    if (p->in_name && p->out_name) nnames = maxch;
     if (!vp || !vi || !vv || !p->in_name || !p->out_name || !p->out_order) {
         s->oom = 1;
         goto done;
@@ -679,5 +680,15 @@ done:
     rq_free(vp);
     rq_free(vi);
     rq_free(vv);
+    if (rc != 0) { /* the channel names made so far (p->m counts them only on success) */
+        for (size_t k = 0; k < nnames; k++) {
+            rq_free(p->in_name[k]);
+            rq_free(p->out_name[k]);
+        }
+        rq_free(p->in_name);
+        rq_free(p->out_name);
+        p->in_name = p->out_name = NULL;
+        p->m = p->p = 0;
+    }
     return rc;
 }
