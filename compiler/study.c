@@ -757,6 +757,13 @@ rq_status rq_study_elaborate(rq_session *s, const rq_doc *sd, rq_rt_study **out)
     const rq_node *ln = rq_map_get(sd->root, "loads");
     const rq_node *sn = rq_map_get(sd->root, "seatmap");
     const rq_doc *pdoc = NULL;
+    if (!pn || !ln) { /* a study of floor records (floorc.c) has neither */
+        rq_diag_note(s,
+                     rq_error(s, sd->root->span, "missing-key", "this study needs 'plant:' and 'loads:'%s",
+                              rq_map_get(sd->root, "floor") ? ", or is a study of floor records run by 'rideq run'" : ""),
+                     "a study of measured floor accelerations ('floor:') is rated by 'rideq run' only");
+        goto fail;
+    }
     if (rq_plant_load_doc(s, pn->text, pn->span, &st->plant, &pdoc) != RQ_OK) goto fail;
     rq_doc *ld = rq_doc_load(s, ln->text, "loads", NULL, NULL, ln->span);
     if (!ld || load_loads(s, st, ld) != 0 || load_band(s, st, ld) != 0) goto fail;
@@ -864,6 +871,12 @@ int rq_kind_check_study(rq_session *s, const rq_doc *doc)
         rq_rt_study_free(st);
     } else if (!strcmp(doc->kind, "criteria")) {
         rq_kind_check_criteria(s, doc);
+    } else if (!strcmp(doc->kind, "study") && rq_map_get(doc->root, "floor")) {
+        /* a study of floor records: checked by rating them (the records are
+         * data files read in full, as a plant's matrices are) */
+        rq_floor_rating *fr = NULL;
+        rq_floor_study_run(s, doc->path, &fr);
+        rq_floor_rating_free(fr);
     } else if (!strcmp(doc->kind, "study")) {
         rq_rt_study *st = NULL;
         rq_study_elaborate(s, doc, &st);

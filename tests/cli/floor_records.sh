@@ -88,4 +88,18 @@ configurations:
       - {use: x.yaml, attach: {A: m.z}}
 YAML
 bad "devices without a plant" "bad.yaml:10:5: error: configuration 'tmd': devices need a plant"
+# rideq check of a study of floor records: the same checks as a run (it
+# crashed on the missing plant before), with the same positioned errors
+set +e
+"$R" check "$D/bad.yaml" > /dev/null 2> "$T/err"; st=$?
+set -e
+[ "$st" -eq 2 ] || { cat "$T/err"; fail "check of a bad floor study: exit $st"; }
+grep -q -- "bad.yaml:10:5: error: configuration 'tmd': devices need a plant" "$T/err" || { cat "$T/err"; fail "check: message"; }
+/usr/bin/python3 - "$D/sine.csv" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+lines[5] = lines[5].split(",")[0] + ",0"
+open(sys.argv[1], "w").write("\n".join(lines))
+PY
+"$R" check "$D/study-floor.yaml" > /dev/null 2> "$T/err" || { cat "$T/err"; fail "check of the floor study"; }
 echo "floor_records: ok"
