@@ -154,7 +154,7 @@ int main(void)
             x = x * 6364136223846793005ull + 1442695040888963407ull;
             occ[i] = st->seat[i].crew || (x >> 62) & 1;
         }
-        rq_eval_out eo = {acc, 1, 0};
+        rq_eval_out eo = {acc, 1, 0, NULL, NULL};
         if (rq_eval_coupled(st, ifc, 0, occ, &eo, err, sizeof err) != RQ_OK) die("rq_eval_coupled", err);
         double s2 = 0;
         size_t n = 0;

@@ -100,22 +100,22 @@ def rewrite_paths(text, src_dir, wdir, plant_yaml=None, seatmap=None):
 
 
 def write_study(wdir, plant_yaml, passengers=None):
-    """examples/helicopter/study.yaml with its plant replaced, paths rewritten;
-    with passengers = K, a seat map of the crew and the first K passengers."""
-    seatmap = None
-    if passengers is not None:
-        with open(os.path.join(EX, "seats.yaml")) as fh:
-            lines = fh.read().splitlines(True)
-        keep, seen = [], 0
-        for line in lines:
-            if "role: passenger" in line:
-                seen += 1
-                if seen > passengers:
-                    continue
-            keep.append(line)
-        seatmap = os.path.join(wdir, "seats.yaml")
-        with open(seatmap, "w") as fh:
-            fh.write(rewrite_paths("".join(keep), EX, wdir))
+    """examples/helicopter/study.yaml with its plant replaced, paths rewritten,
+    on the series seat map (seats-series.yaml: the paper seat with the
+    Wan-Schimmels occupant on its surface, the wiring workflow.m models);
+    with passengers = K, of the crew and the first K passengers only."""
+    with open(os.path.join(EX, "seats-series.yaml")) as fh:
+        lines = fh.read().splitlines(True)
+    keep, seen = [], 0
+    for line in lines:
+        if "role: passenger" in line:
+            seen += 1
+            if passengers is not None and seen > passengers:
+                continue
+        keep.append(line)
+    seatmap = os.path.join(wdir, "seats.yaml")
+    with open(seatmap, "w") as fh:
+        fh.write(rewrite_paths("".join(keep), EX, wdir))
     with open(os.path.join(EX, "study.yaml")) as fh:
         text = rewrite_paths(fh.read(), EX, wdir, plant_yaml, seatmap)
     text = text.replace("name: example-helicopter", "name: bench-workflow", 1)
