@@ -87,27 +87,7 @@ void rq_emit_seat_contact_json(rq_jsonw *w, const rq_results *r, size_t c, size_
         rq_jsonw_knum(w, hands ? "a_hv" : "a_v", cr->contact[i].a_v);
         /* its per-harmonic levels (unweighted, as a seat's "levels") */
         const rq_cplx *acc = cr->cacc + 3 * st->nh * i;
-        rq_jsonw_key(w, "levels");
-        rq_jsonw_obj_begin(w);
-        for (int a = 0; a < 3; a++) {
-            if (!ct->axis[a]) continue;
-            char ax[2] = {axis_name[a], 0};
-            static const char *const field[3] = {"peak", "peak_g", "phase_deg"};
-            rq_jsonw_key(w, ax);
-            rq_jsonw_obj_begin(w);
-            for (int f = 0; f < 3; f++) {
-                rq_jsonw_key(w, field[f]);
-                rq_jsonw_arr_begin(w, 1);
-                for (size_t h = 0; h < st->nh; h++) {
-                    double v[3];
-                    rq_harmonic_level(acc[(size_t)a + 3 * h], &v[0], &v[1], &v[2]);
-                    rq_jsonw_num(w, v[f]);
-                }
-                rq_jsonw_arr_end(w);
-            }
-            rq_jsonw_obj_end(w);
-        }
-        rq_jsonw_obj_end(w);
+        rq_emit_levels_json(w, st, acc, ct->axis);
         rq_jsonw_obj_end(w);
     }
     rq_jsonw_obj_end(w);

@@ -28,7 +28,7 @@ void rq_harmonic_level(rq_cplx a, double *peak, double *peak_g, double *phase_de
 
 /* "levels" of one rated point: acc holds 3 * nh values, rated[a] says
  * which axes are written. */
-static void levels_json(rq_jsonw *w, const rq_rt_study *st, const rq_cplx *acc, const int rated[3])
+void rq_emit_levels_json(rq_jsonw *w, const rq_rt_study *st, const rq_cplx *acc, const int rated[3])
 {
     rq_jsonw_key(w, "levels");
     rq_jsonw_obj_begin(w);
@@ -100,7 +100,7 @@ void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t
 {
     static const int all[3] = {1, 1, 1};
     const rq_cplx *acc = r->conf[c].acc + 3 * s * r->st->nh;
-    levels_json(w, r->st, acc, all);
+    rq_emit_levels_json(w, r->st, acc, all);
     criteria_json(w, r->st, rq_seat_class(r->st, s), acc, all);
 }
 
@@ -160,7 +160,7 @@ void rq_emit_conf_stations_json(rq_jsonw *w, const rq_results *r, size_t c)
             rq_jsonw_obj_end(w);
         }
         rq_jsonw_obj_end(w);
-        levels_json(w, st, acc, rated);
+        rq_emit_levels_json(w, st, acc, rated);
         criteria_json(w, st, RQ_CRIT_STATION, acc, rated);
         rq_jsonw_obj_end(w);
     }

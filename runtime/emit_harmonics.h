@@ -17,6 +17,9 @@
  * in g, and arg a in degrees [-180, 180]. */
 void rq_harmonic_level(rq_cplx a, double *peak, double *peak_g, double *phase_deg);
 /* results.json: a seat's "levels" {x, y, z: {peak, peak_g, phase_deg}}. */
+/* "levels" of one rated point: acc holds 3 * nh complex peaks (axis +
+ * 3 h), rated[a] says which axes are written. */
+void rq_emit_levels_json(rq_jsonw *w, const rq_rt_study *st, const rq_cplx *acc, const int rated[3]);
 void rq_emit_seat_levels_json(rq_jsonw *w, const rq_results *r, size_t c, size_t s);
 /* results.json: the top-level "stations" [{name, channels}] (with stations). */
 void rq_emit_stations_json(rq_jsonw *w, const rq_rt_study *st);
