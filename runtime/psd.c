@@ -725,13 +725,7 @@ rq_status rq_psd_run(const rq_rt_study *st, const rq_run_options *o, rq_results 
             sr->ncomfort = st->rating.purpose == RQ_PURPOSE_COMFORT ? rq_iso_comfort_classes(sr->a_v, sr->comfort) : 0;
             sr->occupied = r->occ[s];
             if (cr->health) {
-                rq_iso_health_zone z;
-                rq_iso_health_zone_default(&z);
-                rq_seat_health *hl = cr->health + s;
-                if ((rc = rq_iso_health_assess(&z, aw, vd, T, &hl->h)) != RQ_OK) goto done;
-                hl->allowed_b1_s = aw > 0 ? z.ref_s * (z.b1_lower / aw) * (z.b1_lower / aw) : INFINITY;
-                double qq = vd > 0 ? z.b2_lower / vd : INFINITY;
-                hl->allowed_b2_s = vd > 0 ? T * qq * qq * qq * qq : INFINITY;
+                if ((rc = rq_seat_health_assess(aw, vd, T, cr->health + s)) != RQ_OK) goto done;
             }
             if (sr->occupied) {
                 sum += sr->a_v * sr->a_v;

@@ -85,6 +85,9 @@ struct rq_results {
 /* Rate accelerations acc (3*nh) of one seat; hl (may be NULL) gets the
  * Annex B health guidance when the rating purpose is health. */
 rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r, rq_seat_health *hl);
+/* Annex B health guidance of a seat from its worst axis's k-weighted a_w
+ * and VDV over exposure T (s) into hl (run.c). */
+rq_status rq_seat_health_assess(double aw, double vdv, double T, rq_seat_health *hl);
 
 /* Rate every configuration of r over the study's rotor-speed band (one
  * coupled solve per speed and harmonic, through one interface holding the

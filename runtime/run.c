@@ -15,6 +15,21 @@
 #include "results.h"
 #include "stability.h"
 
+/* The health guidance (ISO 2631-1 Annex B) of a seat from its worst
+ * axis's k-weighted a_w and VDV over exposure T (s): the zone and the
+ * exposures the lower bounds of the B.1 and B.2 zones allow. */
+rq_status rq_seat_health_assess(double aw, double vdv, double T, rq_seat_health *hl)
+{
+    rq_iso_health_zone z;
+    rq_iso_health_zone_default(&z);
+    rq_status rc = rq_iso_health_assess(&z, aw, vdv, T, &hl->h);
+    if (rc != RQ_OK) return rc;
+    hl->allowed_b1_s = aw > 0 ? z.ref_s * (z.b1_lower / aw) * (z.b1_lower / aw) : INFINITY;
+    double q = vdv > 0 ? z.b2_lower / vdv : INFINITY;
+    hl->allowed_b2_s = vdv > 0 ? T * q * q * q * q : INFINITY;
+    return RQ_OK;
+}
+
 rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result *r, rq_seat_health *hl)
 {
     size_t nh = st->nh;
@@ -60,12 +75,7 @@ rq_status rq_rate_seat(const rq_rt_study *st, const rq_cplx *acc, rq_seat_result
             aw = fmax(aw, ax[i].k * res.axis[i].a_w);
             vdv = fmax(vdv, ax[i].k * res.axis[i].vdv);
         }
-        rq_iso_health_zone z;
-        rq_iso_health_zone_default(&z);
-        if ((rc = rq_iso_health_assess(&z, aw, vdv, st->rating.exposure_s, &hl->h)) != RQ_OK) goto done;
-        hl->allowed_b1_s = aw > 0 ? z.ref_s * (z.b1_lower / aw) * (z.b1_lower / aw) : INFINITY;
-        double q = vdv > 0 ? z.b2_lower / vdv : INFINITY;
-        hl->allowed_b2_s = vdv > 0 ? st->rating.exposure_s * q * q * q * q : INFINITY;
+        if ((rc = rq_seat_health_assess(aw, vdv, st->rating.exposure_s, hl)) != RQ_OK) goto done;
     }
 done:
     rq_free(re);

@@ -319,13 +319,7 @@ rq_status rq_timesim_run(const rq_rt_study *st, const rq_run_options *o, rq_resu
                     aw = fmax(aw, ax[a].a_w);
                     vd = fmax(vd, ax[a].vdv * pow(Te / Tm, 0.25));
                 }
-                rq_iso_health_zone z;
-                rq_iso_health_zone_default(&z);
-                rq_seat_health *hl = cr->health + s;
-                if ((rc = rq_iso_health_assess(&z, aw, vd, Te, &hl->h)) != RQ_OK) goto done;
-                hl->allowed_b1_s = aw > 0 ? z.ref_s * (z.b1_lower / aw) * (z.b1_lower / aw) : INFINITY;
-                double qq = vd > 0 ? z.b2_lower / vd : INFINITY;
-                hl->allowed_b2_s = vd > 0 ? Te * qq * qq * qq * qq : INFINITY;
+                if ((rc = rq_seat_health_assess(aw, vd, Te, cr->health + s)) != RQ_OK) goto done;
                 rc = RQ_ERR_NOMEM;
             }
             if (sr->occupied) {
