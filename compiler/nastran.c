@@ -584,6 +584,23 @@ done:
     return rc;
 }
 
+/* After reading matrix m: 1 when it is the one asked for (name NULL: the
+ * first), moved to *out; else 0, its name added to the list for the "no
+ * matrix" message and m freed. */
+static int take_or_list(rq_op4 *m, const char *name, rq_op4 *out, char *seen, size_t seen_size, size_t *nseen)
+{
+    if (!name || name_eq(m->name, name)) {
+        *out = *m;
+        return 1;
+    }
+    if ((*nseen)++ < 20 && strlen(seen) + 12 < seen_size) {
+        if (seen[0]) strcat(seen, ", ");
+        strcat(seen, m->name);
+    }
+    rq_op4_free(m);
+    return 0;
+}
+
 rq_status rq_op4_read(const char *path, const char *name, size_t limit, long long max_bytes, rq_op4 *out,
                       rq_read_err *err)
 {
@@ -615,26 +632,12 @@ rq_status rq_op4_read(const char *path, const char *name, size_t limit, long lon
             if (f.pos == f.len) break;
             rq_op4 m;
             memset(&m, 0, sizeof m);
-            long hrec = f.rec + 1;
-            size_t hpos = f.pos;
-            (void)hpos;
             rq_status rc = bin_matrix(&f, &m, 1, limit, err);
-            if (rc != RQ_OK) {
-                rq_op4_free(&m);
+            if (rc != RQ_OK) rq_op4_free(&m);
+            if (rc != RQ_OK || take_or_list(&m, name, out, seen, sizeof seen, &nseen)) {
                 st = rc;
                 goto done;
             }
-            (void)hrec;
-            if (!name || name_eq(m.name, name)) {
-                *out = m;
-                st = RQ_OK;
-                goto done;
-            }
-            if (nseen++ < 20 && strlen(seen) + 12 < sizeof seen) {
-                if (seen[0]) strcat(seen, ", ");
-                strcat(seen, m.name);
-            }
-            rq_op4_free(&m);
         }
     } else {
         for (size_t i = 0; i < len; i++)
@@ -654,21 +657,11 @@ rq_status rq_op4_read(const char *path, const char *name, size_t limit, long lon
             rq_op4 m;
             memset(&m, 0, sizeof m);
             rq_status rc = txt_matrix(&t, &m, 1, limit, err);
-            if (rc != RQ_OK) {
-                rq_op4_free(&m);
+            if (rc != RQ_OK) rq_op4_free(&m);
+            if (rc != RQ_OK || take_or_list(&m, name, out, seen, sizeof seen, &nseen)) {
                 st = rc;
                 goto done;
             }
-            if (!name || name_eq(m.name, name)) {
-                *out = m;
-                st = RQ_OK;
-                goto done;
-            }
-            if (nseen++ < 20 && strlen(seen) + 12 < sizeof seen) {
-                if (seen[0]) strcat(seen, ", ");
-                strcat(seen, m.name);
-            }
-            rq_op4_free(&m);
         }
     }
     if (name)
